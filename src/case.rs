@@ -1,0 +1,509 @@
+//! Case files (TOML): schema, parsing with errors that name the key, and validation of values
+//! and geometry. The resolved case is written back as `case.toml` for provenance.
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::fmt;
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    pub case: Meta,
+    pub domain: Domain,
+    #[serde(default)]
+    pub fluid: Vec<FluidBlock>,
+    #[serde(default)]
+    pub body: Vec<Body>,
+    pub material: Material,
+    pub numerics: Numerics,
+    #[serde(default)]
+    pub physics: Physics,
+    pub output: Output,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Meta {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
+#[serde(rename_all = "snake_case")]
+pub enum Side {
+    Left,
+    Right,
+    Bottom,
+    Top,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Axis {
+    X,
+    Y,
+}
+
+/// Velocity condition of a wall (SPEC §1, Adami 2012).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum WallCondition {
+    #[default]
+    NoSlip,
+    FreeSlip,
+}
+
+/// The rectangle `[0, width] × [0, height]` where fluid may be; tank walls stand outside it.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Domain {
+    pub width: f64,
+    pub height: f64,
+    #[serde(default)]
+    pub walls: Vec<Side>,
+    #[serde(default)]
+    pub periodic: Vec<Axis>,
+    #[serde(default)]
+    pub wall_condition: WallCondition,
+    /// Dirichlet temperature per tank wall; walls not listed are adiabatic.
+    #[serde(default)]
+    pub wall_temperature: BTreeMap<Side, f64>,
+    /// Tangential velocity of a moving tank wall (e.g. Couette); others are at rest.
+    #[serde(default)]
+    pub wall_velocity: BTreeMap<Side, [f64; 2]>,
+}
+
+/// Initial velocity field of a fluid block.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialFlow {
+    #[default]
+    Uniform,
+    /// u = −U cos(2πx/L) sin(2πy/L), v = U sin(2πx/L) cos(2πy/L) on the domain (L = width),
+    /// with the matching pressure (SPEC §3).
+    TaylorGreen,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidBlock {
+    pub min: [f64; 2],
+    pub max: [f64; 2],
+    /// Leave out the lattice points inside bodies (a body inside the block is then allowed).
+    #[serde(default)]
+    pub exclude_bodies: bool,
+    #[serde(default)]
+    pub velocity: [f64; 2],
+    #[serde(default)]
+    pub flow: InitialFlow,
+    /// Start from hydrostatic pressure below the block's top (free surface at `max[1]`).
+    #[serde(default)]
+    pub hydrostatic: bool,
+    /// Initial temperature (required when heat is on).
+    #[serde(default)]
+    pub temperature: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Shape {
+    Circle,
+    Square,
+}
+
+/// A fixed solid body; its ghost particles fill it in layers inward from its surface.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    pub shape: Shape,
+    pub center: [f64; 2],
+    /// Circle only.
+    #[serde(default)]
+    pub diameter: Option<f64>,
+    /// Square only (axis-aligned).
+    #[serde(default)]
+    pub side: Option<f64>,
+    #[serde(default)]
+    pub condition: WallCondition,
+    /// Dirichlet wall temperature (heat on); absent = adiabatic.
+    #[serde(default)]
+    pub temperature: Option<f64>,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    /// Reference density ρ0 (kg/m³).
+    pub rho0: f64,
+    /// Kinematic viscosity ν (m²/s).
+    pub nu: f64,
+    /// Body acceleration (gravity, or a driving force per unit mass).
+    #[serde(default)]
+    pub gravity: [f64; 2],
+    /// Specific heat c_p (heat on).
+    #[serde(default)]
+    pub cp: Option<f64>,
+    /// Thermal conductivity k (heat on).
+    #[serde(default)]
+    pub conductivity: Option<f64>,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Numerics {
+    /// Particle spacing Δx (overridden by `--dx`).
+    pub dx: f64,
+    /// Smoothing length over spacing, h/Δx.
+    pub h_over_dx: f64,
+    /// Acoustic Courant number: dt ≤ cfl h/(c0 + U_max).
+    #[serde(default = "default_cfl")]
+    pub cfl: f64,
+    /// Speed of sound; give either `c0` or `u_ref` (then c0 = c0_factor · u_ref).
+    #[serde(default)]
+    pub c0: Option<f64>,
+    /// Reference (expected maximum) speed of the flow.
+    #[serde(default)]
+    pub u_ref: Option<f64>,
+    #[serde(default = "default_c0_factor")]
+    pub c0_factor: f64,
+    /// Background pressure p0 of eq. 4 (0 for free-surface flows).
+    #[serde(default)]
+    pub p0: f64,
+    /// δ of the density diffusion (eqs. 8–9).
+    #[serde(default = "default_delta")]
+    pub delta: f64,
+    /// α of the artificial viscosity in the free-surface region (eqs. 10–11).
+    #[serde(default = "default_alpha")]
+    pub alpha: f64,
+    /// Largest allowed |ρ − ρ0|/ρ0 before a run stops as unstable.
+    #[serde(default = "default_density_tolerance")]
+    pub density_tolerance: f64,
+    /// Fixed time step (optional); it must satisfy every stability limit.
+    #[serde(default)]
+    pub dt: Option<f64>,
+}
+
+fn default_cfl() -> f64 {
+    0.25
+}
+fn default_c0_factor() -> f64 {
+    10.0
+}
+fn default_delta() -> f64 {
+    0.1
+}
+fn default_alpha() -> f64 {
+    0.03
+}
+fn default_density_tolerance() -> f64 {
+    0.2
+}
+
+/// Terms beyond continuity and pressure: each is off unless the case declares it.
+#[derive(Clone, Debug, Deserialize, Serialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Physics {
+    /// Morris viscous term (eq. 6).
+    #[serde(default)]
+    pub viscosity: bool,
+    /// δ-SPH density diffusion (eqs. 8–9).
+    #[serde(default)]
+    pub delta_sph: bool,
+    /// Artificial viscosity in the free-surface region (eqs. 10–11).
+    #[serde(default)]
+    pub artificial_viscosity: bool,
+    /// Particle shifting (eq. 12).
+    #[serde(default)]
+    pub shifting: bool,
+    /// Free-surface detection (λ criterion); needed by AV and by shifting near a surface.
+    #[serde(default)]
+    pub free_surface: bool,
+    /// Energy equation (eq. 7).
+    #[serde(default)]
+    pub heat: bool,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    pub t_end: f64,
+    /// Interval of `series.csv` rows and frames.
+    pub interval: f64,
+    /// Frame every `frame_every` intervals (0: only at `frame_times` and the ends).
+    #[serde(default = "default_frame_every")]
+    pub frame_every: u32,
+    /// Extra exact output times for frames.
+    #[serde(default)]
+    pub frame_times: Vec<f64>,
+    /// Length L of the dimensionless time t* = t √(g/L); adds a `t_star` column.
+    #[serde(default)]
+    pub t_star_length: Option<f64>,
+    /// Frame times given as t* values instead of t.
+    #[serde(default)]
+    pub frame_times_are_t_star: bool,
+}
+
+fn default_frame_every() -> u32 {
+    1
+}
+
+/// An error in a case, naming the key.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseError {
+    pub key: String,
+    pub message: String,
+}
+
+impl fmt::Display for CaseError {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        if self.key.is_empty() {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "`{}`: {}", self.key, self.message)
+        }
+    }
+}
+
+impl std::error::Error for CaseError {}
+
+fn err<T>(key: impl Into<String>, message: impl Into<String>) -> Result<T, CaseError> {
+    Err(CaseError { key: key.into(), message: message.into() })
+}
+
+/// Checks `lo < v ≤ hi` style ranges with a message stating the range.
+fn in_range(key: &str, v: f64, lo: f64, hi: f64, lo_open: bool) -> Result<(), CaseError> {
+    let ok_lo = if lo_open { v > lo } else { v >= lo };
+    if !v.is_finite() || !ok_lo || v > hi {
+        let l = if lo_open { "(" } else { "[" };
+        return err(key, format!("{v} is outside the allowed range {l}{lo}, {hi}]"));
+    }
+    Ok(())
+}
+
+fn positive(key: &str, v: f64) -> Result<(), CaseError> {
+    if !(v > 0.0) || !v.is_finite() {
+        return err(key, format!("must be a positive number, got {v}"));
+    }
+    Ok(())
+}
+
+impl Case {
+    /// Parses TOML text; unknown and missing keys, wrong types and non-TOML text are errors
+    /// that name the key.
+    pub fn parse(text: &str) -> Result<Case, CaseError> {
+        let de = toml::Deserializer::new(text);
+        let case: Case = serde_path_to_error::deserialize(de).map_err(|e| {
+            let key = e.path().to_string();
+            let inner = e.into_inner().to_string();
+            let inner = inner.trim().replace('\n', "\n  ");
+            CaseError { key: if key == "." { String::new() } else { key }, message: inner }
+        })?;
+        case.validate()?;
+        Ok(case)
+    }
+
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("a case always serialises")
+    }
+
+    pub fn h(&self) -> f64 {
+        self.numerics.h_over_dx * self.numerics.dx
+    }
+
+    /// Speed of sound from `c0` or `c0_factor · u_ref` (eq. 4).
+    pub fn c0(&self) -> f64 {
+        self.numerics.c0.unwrap_or_else(|| self.numerics.c0_factor * self.numerics.u_ref.unwrap_or(0.0))
+    }
+
+    /// Number of ghost layers for a full kernel support: ⌈2h/Δx⌉.
+    pub fn wall_layers(&self) -> usize {
+        (2.0 * self.numerics.h_over_dx - 1e-9).ceil() as usize
+    }
+
+    pub fn periodic(&self) -> [bool; 2] {
+        [self.domain.periodic.contains(&Axis::X), self.domain.periodic.contains(&Axis::Y)]
+    }
+
+    /// Checks values, ranges and geometry.
+    pub fn validate(&self) -> Result<(), CaseError> {
+        if self.case.name.trim().is_empty() {
+            return err("case.name", "must not be empty");
+        }
+        let d = &self.domain;
+        positive("domain.width", d.width)?;
+        positive("domain.height", d.height)?;
+        for (i, &a) in d.periodic.iter().enumerate() {
+            if d.periodic[..i].contains(&a) {
+                return err("domain.periodic", format!("{a:?} listed twice"));
+            }
+            let sides = match a {
+                Axis::X => [Side::Left, Side::Right],
+                Axis::Y => [Side::Bottom, Side::Top],
+            };
+            if sides.iter().any(|s| d.walls.contains(s)) {
+                return err("domain.walls", format!("a wall on a periodic side ({a:?} is periodic)"));
+            }
+        }
+        for (i, s) in d.walls.iter().enumerate() {
+            if d.walls[..i].contains(s) {
+                return err("domain.walls", format!("{s:?} listed twice"));
+            }
+        }
+        for (s, _) in d.wall_temperature.iter().chain(d.wall_velocity.iter().map(|(s, _)| (s, &0.0))) {
+            if !d.walls.contains(s) {
+                return err("domain", format!("a wall temperature or velocity is given for side {s:?}, which has no wall"));
+            }
+        }
+
+        let n = &self.numerics;
+        positive("numerics.dx", n.dx)?;
+        let lmin = d.width.min(d.height);
+        if n.dx > lmin / 4.0 {
+            return err("numerics.dx", format!("{} is too coarse: at least 4 particles must fit across the domain (dx ≤ {})", n.dx, lmin / 4.0));
+        }
+        in_range("numerics.h_over_dx", n.h_over_dx, 1.0, 3.0, false)?;
+        in_range("numerics.cfl", n.cfl, 0.0, 1.0, true)?;
+        match (n.c0, n.u_ref) {
+            (Some(c0), None) => positive("numerics.c0", c0)?,
+            (None, Some(u)) => {
+                positive("numerics.u_ref", u)?;
+                in_range("numerics.c0_factor", n.c0_factor, 10.0, 1000.0, false)?;
+            }
+            (Some(_), Some(_)) => return err("numerics.c0", "give either `c0` or `u_ref` (with `c0_factor`), not both"),
+            (None, None) => return err("numerics", "missing the speed of sound: give `c0`, or `u_ref` (c0 = c0_factor · u_ref, eq. 4)"),
+        }
+        if !n.p0.is_finite() || n.p0 < 0.0 {
+            return err("numerics.p0", format!("must be ≥ 0, got {}", n.p0));
+        }
+        in_range("numerics.delta", n.delta, 0.0, 1.0, false)?;
+        in_range("numerics.alpha", n.alpha, 0.0, 1.0, false)?;
+        in_range("numerics.density_tolerance", n.density_tolerance, 0.0, 1.0, true)?;
+
+        let m = &self.material;
+        positive("material.rho0", m.rho0)?;
+        if !(m.nu >= 0.0) || !m.nu.is_finite() {
+            return err("material.nu", format!("must be ≥ 0, got {}", m.nu));
+        }
+        if self.physics.viscosity && m.nu == 0.0 {
+            return err("material.nu", "is 0 but physics.viscosity is on");
+        }
+        if m.gravity.iter().any(|g| !g.is_finite()) {
+            return err("material.gravity", "must be finite");
+        }
+        if self.physics.heat {
+            match (m.cp, m.conductivity) {
+                (Some(cp), Some(k)) => {
+                    positive("material.cp", cp)?;
+                    positive("material.conductivity", k)?;
+                }
+                (None, _) => return err("material.cp", "is required when physics.heat is on"),
+                (_, None) => return err("material.conductivity", "is required when physics.heat is on"),
+            }
+        } else if m.cp.is_some() || m.conductivity.is_some() || !d.wall_temperature.is_empty() {
+            return err("physics.heat", "is off, but thermal properties or wall temperatures are given: turn heat on or remove them");
+        }
+        if self.physics.artificial_viscosity && !self.physics.free_surface {
+            return err("physics.artificial_viscosity", "acts in the free-surface region only (eq. 11): it needs physics.free_surface");
+        }
+
+        let o = &self.output;
+        if !(o.t_end >= 0.0) || !o.t_end.is_finite() {
+            return err("output.t_end", format!("must be ≥ 0, got {}", o.t_end));
+        }
+        positive("output.interval", o.interval)?;
+        if let Some(l) = o.t_star_length {
+            positive("output.t_star_length", l)?;
+            if m.gravity[0].hypot(m.gravity[1]) == 0.0 {
+                return err("output.t_star_length", "t* = t √(g/L) needs gravity");
+            }
+        } else if o.frame_times_are_t_star {
+            return err("output.frame_times_are_t_star", "needs output.t_star_length");
+        }
+        for (i, &t) in o.frame_times.iter().enumerate() {
+            if !(t >= 0.0) {
+                return err(format!("output.frame_times[{i}]"), format!("must be ≥ 0, got {t}"));
+            }
+        }
+
+        if self.fluid.is_empty() {
+            return err("fluid", "no fluid block: a case needs at least one [[fluid]] table");
+        }
+        let eps = 1e-12 * lmin;
+        for (i, b) in self.fluid.iter().enumerate() {
+            let key = format!("fluid[{i}]");
+            for a in 0..2 {
+                if !(b.max[a] > b.min[a]) {
+                    return err(format!("{key}.max"), format!("must exceed min along {} (zero or negative size)", ["x", "y"][a]));
+                }
+            }
+            let inside = b.min[0] >= -eps && b.min[1] >= -eps && b.max[0] <= d.width + eps && b.max[1] <= d.height + eps;
+            if !inside {
+                return err(key, format!("block {:?}–{:?} leaves the domain [0, {}] × [0, {}]", b.min, b.max, d.width, d.height));
+            }
+            if self.physics.heat && b.temperature.is_none() {
+                return err(format!("{key}.temperature"), "is required when physics.heat is on");
+            }
+            if !self.physics.heat && b.temperature.is_some() {
+                return err(format!("{key}.temperature"), "is given but physics.heat is off");
+            }
+            for (j, c) in self.fluid[..i].iter().enumerate() {
+                let overlap = (0..2).all(|a| b.min[a] < c.max[a] - eps && c.min[a] < b.max[a] - eps);
+                if overlap {
+                    return err(key, format!("overlaps fluid[{j}]"));
+                }
+            }
+        }
+        for (i, b) in self.body.iter().enumerate() {
+            let key = format!("body[{i}]");
+            let g = self.body_geometry(i)?;
+            let (lo, hi) = g.bounds();
+            if lo[0] < -eps || lo[1] < -eps || hi[0] > d.width + eps || hi[1] > d.height + eps {
+                return err(key, "reaches outside the domain or into a tank wall");
+            }
+            if self.physics.heat != b.temperature.is_some() && b.temperature.is_some() {
+                return err(format!("{key}.temperature"), "is given but physics.heat is off");
+            }
+            for (j, _) in self.body[..i].iter().enumerate() {
+                let o = self.body_geometry(j)?;
+                if g.overlaps_box_of(&o) && g.gap_to(&o) < n.dx {
+                    return err(key, format!("overlaps body[{j}] (or is closer than one spacing dx)"));
+                }
+            }
+            for (j, f) in self.fluid.iter().enumerate() {
+                if !f.exclude_bodies && g.intersects_box(f.min, f.max) {
+                    return err(
+                        key,
+                        format!("overlaps fluid[{j}]: move one of them, or set fluid[{j}].exclude_bodies = true to fill around the body"),
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The geometry of body i, with its shape-specific keys checked.
+    pub fn body_geometry(&self, i: usize) -> Result<crate::geometry::BodyShape, CaseError> {
+        use crate::geometry::BodyShape;
+        let b = &self.body[i];
+        let key = format!("body[{i}]");
+        match b.shape {
+            Shape::Circle => {
+                if b.side.is_some() {
+                    return err(format!("{key}.side"), "a circle takes `diameter`, not `side`");
+                }
+                let Some(dia) = b.diameter else { return err(format!("{key}.diameter"), "missing: a circle needs a diameter") };
+                positive(&format!("{key}.diameter"), dia)?;
+                Ok(BodyShape::Circle { center: b.center, radius: 0.5 * dia })
+            }
+            Shape::Square => {
+                if b.diameter.is_some() {
+                    return err(format!("{key}.diameter"), "a square takes `side`, not `diameter`");
+                }
+                let Some(s) = b.side else { return err(format!("{key}.side"), "missing: a square needs a side") };
+                positive(&format!("{key}.side"), s)?;
+                Ok(BodyShape::Square { center: b.center, half: 0.5 * s })
+            }
+        }
+    }
+}

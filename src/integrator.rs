@@ -1,0 +1,163 @@
+//! Time stepping: the explicit midpoint rule (second-order Runge–Kutta), two evaluations of
+//! the rates per step. It is second order for positions, velocities, densities and
+//! temperatures alike, and half the cost of the RK4 of the δ-SPH papers. Shifting (eq. 12)
+//! moves the particles after the step, from the sums of the second evaluation.
+//!
+//! Time-step limits (SPEC §1): acoustic `cfl h/(c0 + U_max)`, viscous `0.125 h²/ν`,
+//! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ`.
+
+use crate::neighbours::wrap_coordinate;
+use crate::scene::Scene;
+use crate::scheme::{shifting, Scheme};
+use rayon::prelude::*;
+
+/// The limits of one step; `dt` is their minimum (or the case's fixed dt).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DtLimits {
+    pub acoustic: f64,
+    pub viscous: f64,
+    pub force: f64,
+    pub thermal: f64,
+}
+
+impl DtLimits {
+    pub fn min(&self) -> f64 {
+        self.acoustic.min(self.viscous).min(self.force).min(self.thermal)
+    }
+}
+
+pub fn dt_limits(s: &Scene, u_max: f64, a_max: f64) -> DtLimits {
+    let h = s.kernel.h;
+    let m = &s.case.material;
+    let kappa = match (m.conductivity, m.cp) {
+        (Some(k), Some(cp)) if s.case.physics.heat => k / (m.rho0 * cp),
+        _ => 0.0,
+    };
+    let inf = f64::INFINITY;
+    DtLimits {
+        acoustic: s.case.numerics.cfl * h / (s.eos.c0 + u_max),
+        viscous: if s.case.physics.viscosity && m.nu > 0.0 { 0.125 * h * h / m.nu } else { inf },
+        force: if a_max > 0.0 { 0.25 * (h / a_max).sqrt() } else { inf },
+        thermal: if kappa > 0.0 { 0.125 * h * h / kappa } else { inf },
+    }
+}
+
+/// Saved state at the start of a step.
+#[derive(Default)]
+pub struct Integrator {
+    x0: Vec<f64>,
+    y0: Vec<f64>,
+    vx0: Vec<f64>,
+    vy0: Vec<f64>,
+    rho0: Vec<f64>,
+    t0: Vec<f64>,
+    pub last: DtLimits,
+    pub u_max: f64,
+    pub a_max: f64,
+}
+
+impl Integrator {
+    /// Speed and acceleration maxima of the current rates.
+    pub fn maxima(s: &Scene, sc: &Scheme) -> (f64, f64) {
+        let f = &s.fluid;
+        let u2 = f.vx.par_iter().zip(&f.vy).map(|(u, v)| u * u + v * v).reduce(|| 0.0, f64::max);
+        let a2 = sc.rates.par_iter().map(|r| r.ax * r.ax + r.ay * r.ay).reduce(|| 0.0, f64::max);
+        (u2.sqrt(), a2.sqrt())
+    }
+
+    /// Evaluates the rates at the current state and returns the stable dt (limits recorded).
+    pub fn prepare(&mut self, s: &mut Scene, sc: &mut Scheme) -> Result<f64, String> {
+        sc.evaluate(s)?;
+        let (u, a) = Self::maxima(s, sc);
+        if !u.is_finite() || !a.is_finite() {
+            return Err(format!("non-finite velocity or acceleration at t = {:.6e} (max |u| = {u}, max |a| = {a})", s.t));
+        }
+        self.u_max = u;
+        self.a_max = a;
+        self.last = dt_limits(s, u, a);
+        Ok(s.case.numerics.dt.unwrap_or(self.last.min()))
+    }
+
+    /// One midpoint step of length dt; `prepare` must have evaluated the rates at this state.
+    pub fn step(&mut self, s: &mut Scene, sc: &mut Scheme, dt: f64) -> Result<(), String> {
+        let f = &mut s.fluid;
+        for (dst, src) in [(&mut self.x0, &f.x), (&mut self.y0, &f.y), (&mut self.vx0, &f.vx), (&mut self.vy0, &f.vy), (&mut self.rho0, &f.rho)] {
+            dst.clear();
+            dst.extend_from_slice(src);
+        }
+        if let Some(t) = &f.temperature {
+            self.t0.clear();
+            self.t0.extend_from_slice(t);
+        }
+        // half step with the rates at t
+        self.advance(s, sc, 0.5 * dt);
+        s.t += 0.5 * dt;
+        sc.evaluate(s)?;
+        // full step from the saved state with the midpoint rates
+        self.advance(s, sc, dt);
+        s.t += 0.5 * dt;
+        if sc.terms.shifting {
+            self.shift(s, sc);
+        }
+        self.wrap_periodic(s);
+        s.step += 1;
+        Ok(())
+    }
+
+    /// state = saved + dt·rates; positions move with the velocity of the evaluated state
+    /// (u at t on the half step, u at t + dt/2 on the full step).
+    fn advance(&self, s: &mut Scene, sc: &Scheme, dt: f64) {
+        let eos = s.eos;
+        let f = &mut s.fluid;
+        let rates = &sc.rates;
+        let (x0, y0, vx0, vy0, rho0) = (&self.x0, &self.y0, &self.vx0, &self.vy0, &self.rho0);
+        f.x.par_iter_mut()
+            .zip(f.y.par_iter_mut())
+            .zip(f.vx.par_iter_mut())
+            .zip(f.vy.par_iter_mut())
+            .zip(f.rho.par_iter_mut())
+            .zip(f.p.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (((((x, y), vx), vy), rho), p))| {
+                let r = &rates[i];
+                // positions with the velocity of the evaluated state
+                *x = x0[i] + dt * *vx;
+                *y = y0[i] + dt * *vy;
+                *vx = vx0[i] + dt * r.ax;
+                *vy = vy0[i] + dt * r.ay;
+                *rho = rho0[i] + dt * r.drho;
+                *p = eos.pressure(*rho);
+            });
+        if let Some(t) = &mut f.temperature {
+            let t0 = &self.t0;
+            t.par_iter_mut().enumerate().for_each(|(i, t)| *t = t0[i] + dt * rates[i].dtemp);
+        }
+    }
+
+    /// Eq. 12 with the free-surface treatment.
+    fn shift(&self, s: &mut Scene, sc: &Scheme) {
+        let h = s.kernel.h;
+        let scale = s.case.numerics.cfl * (self.u_max / s.eos.c0) * 4.0 * h * h;
+        let f = &mut s.fluid;
+        let (rates, geo, fsr) = (&sc.rates, &sc.geo, &sc.fs_region);
+        let fs_on = sc.terms.free_surface;
+        f.x.par_iter_mut().zip(f.y.par_iter_mut()).enumerate().for_each(|(i, (x, y))| {
+            let g = &geo[i];
+            let isolated = g.gamma < shifting::ISOLATED_KERNEL_SUM;
+            let d = shifting::displacement(rates[i].shift, scale, fs_on && fsr[i], isolated, g.normal);
+            *x += d[0];
+            *y += d[1];
+        });
+    }
+
+    fn wrap_periodic(&self, s: &mut Scene) {
+        let per = s.fluid_grid.period();
+        let lo = s.grid_lo;
+        if let Some(l) = per[0] {
+            s.fluid.x.par_iter_mut().for_each(|x| *x = wrap_coordinate(*x, lo[0], l));
+        }
+        if let Some(l) = per[1] {
+            s.fluid.y.par_iter_mut().for_each(|y| *y = wrap_coordinate(*y, lo[1], l));
+        }
+    }
+}

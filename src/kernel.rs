@@ -1,0 +1,93 @@
+//! Wendland C2 kernel in 2D (SPEC §1): `W(q) = 7/(4π h²) (1 − q/2)⁴ (2q + 1)`, `q = r/h`,
+//! support radius 2h, normalised so that ∫W dA = 1.
+
+use std::f64::consts::PI;
+
+/// The one kernel type of the solver.
+#[derive(Clone, Copy, Debug)]
+pub struct Kernel {
+    pub h: f64,
+    inv_h: f64,
+    alpha: f64,
+    support2: f64,
+}
+
+impl Kernel {
+    pub fn new(h: f64) -> Self {
+        assert!(h > 0.0 && h.is_finite(), "smoothing length must be positive");
+        Kernel { h, inv_h: 1.0 / h, alpha: 7.0 / (4.0 * PI * h * h), support2: 4.0 * h * h }
+    }
+
+    /// Support radius 2h.
+    #[inline(always)]
+    pub fn support(&self) -> f64 {
+        2.0 * self.h
+    }
+
+    #[inline(always)]
+    pub fn support2(&self) -> f64 {
+        self.support2
+    }
+
+    /// W(r).
+    #[inline(always)]
+    pub fn w(&self, r: f64) -> f64 {
+        let q = r * self.inv_h;
+        if q >= 2.0 {
+            return 0.0;
+        }
+        let a = 1.0 - 0.5 * q;
+        let a2 = a * a;
+        self.alpha * a2 * a2 * (2.0 * q + 1.0)
+    }
+
+    /// dW/dr (≤ 0).
+    #[inline(always)]
+    pub fn dw(&self, r: f64) -> f64 {
+        r * self.grad_factor(r)
+    }
+
+    /// `(dW/dr)/r`, so that `∇_i W_ij = grad_factor(r) · r_ij`; finite at r = 0.
+    #[inline(always)]
+    pub fn grad_factor(&self, r: f64) -> f64 {
+        let q = r * self.inv_h;
+        if q >= 2.0 {
+            return 0.0;
+        }
+        let a = 1.0 - 0.5 * q;
+        -5.0 * self.alpha * self.inv_h * self.inv_h * a * a * a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// ∫ W dA = 1 by quadrature in polar coordinates.
+    #[test]
+    fn normalised() {
+        let k = Kernel::new(0.7);
+        let n = 20000;
+        let dr = k.support() / n as f64;
+        let s: f64 = (0..n).map(|i| {
+            let r = (i as f64 + 0.5) * dr;
+            2.0 * PI * r * k.w(r) * dr
+        }).sum();
+        assert_relative_eq!(s, 1.0, epsilon = 1e-8);
+    }
+
+    /// dW/dr matches a central difference of W.
+    #[test]
+    fn derivative() {
+        let k = Kernel::new(1.3);
+        for i in 1..50 {
+            let r = i as f64 * 0.05;
+            let e = 1e-6;
+            let fd = (k.w(r + e) - k.w(r - e)) / (2.0 * e);
+            assert_relative_eq!(k.dw(r), fd, epsilon = 1e-7, max_relative = 1e-6);
+        }
+        assert_eq!(k.w(2.6), 0.0);
+        assert_eq!(k.dw(2.7), 0.0);
+    }
+}

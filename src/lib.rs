@@ -1,0 +1,17 @@
+//! thermosph: a verification-first 2D weakly-compressible SPH solver for non-isothermal liquid
+//! flows past heated obstacles (SPEC §1: the δ-SPH scheme of Yu, Zhang & Zhou 2025).
+
+pub mod boundary;
+pub mod case;
+pub mod cases;
+pub mod diagnostics;
+pub mod geometry;
+pub mod integrator;
+pub mod kernel;
+pub mod neighbours;
+pub mod operators;
+pub mod output;
+pub mod particles;
+pub mod run;
+pub mod scene;
+pub mod scheme;

@@ -1,0 +1,114 @@
+//! Command line: `run`, `check`, `list` (SPEC §5).
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use thermosph::{cases, run};
+
+#[derive(Parser)]
+#[command(name = "thermosph", version, about = "2D δ-SPH for non-isothermal liquid flows past heated obstacles")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Option<Cmd>,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Run a case (a TOML file or the name of a shipped case).
+    Run {
+        case: String,
+        /// Output directory (default: out/<case name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Particle spacing, overriding numerics.dx.
+        #[arg(long)]
+        dx: Option<f64>,
+        /// End time, overriding output.t_end.
+        #[arg(long)]
+        t_end: Option<f64>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No progress output.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Validate a case and say what is wrong, naming the key.
+    Check { case: String },
+    /// List the shipped cases.
+    List,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let cmd = cli.cmd.unwrap_or(Cmd::Run { case: cases::DEFAULT.into(), out: None, dx: None, t_end: None, threads: None, quiet: false });
+    match cmd {
+        Cmd::List => {
+            for (name, text) in cases::SHIPPED {
+                let desc = thermosph::case::Case::parse(text).map(|c| c.case.description).unwrap_or_default();
+                let first = desc.lines().next().unwrap_or("");
+                println!("{name:<28} {first}");
+            }
+            ExitCode::SUCCESS
+        }
+        Cmd::Check { case } => match run::load_case(&case) {
+            Ok(c) => {
+                println!("{case}: valid ({} fluid block(s), {} body(ies), dx = {}, h = {}, c0 = {})", c.fluid.len(), c.body.len(), c.numerics.dx, c.h(), c.c0());
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(2)
+            }
+        },
+        Cmd::Run { case, out, dx, t_end, threads, quiet } => {
+            if let Some(n) = threads {
+                if n == 0 {
+                    eprintln!("error: --threads must be at least 1");
+                    return ExitCode::from(2);
+                }
+                rayon::ThreadPoolBuilder::new().num_threads(n).build_global().expect("thread pool set once");
+            }
+            let mut c = match run::load_case(&case) {
+                Ok(c) => c,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(2);
+                }
+            };
+            if let Some(dx) = dx {
+                c.numerics.dx = dx;
+            }
+            if let Some(t) = t_end {
+                c.output.t_end = t;
+            }
+            if let Err(e) = c.validate() {
+                eprintln!("error: {case} with the command-line overrides: {e}");
+                return ExitCode::from(2);
+            }
+            let out = out.unwrap_or_else(|| PathBuf::from("out").join(&c.case.name));
+            match run::run(&c, &run::RunOptions { out, progress: !quiet }) {
+                Ok(r) => {
+                    let s = &r.summary;
+                    println!(
+                        "{}: {} fluid + {} wall particles, {} steps to t = {:.6}, {:.1} s, {:.3e} particle-steps/s on {} threads → {}",
+                        s["case"].as_str().unwrap_or(""),
+                        s["particles"],
+                        s["wall_particles"],
+                        s["steps"],
+                        s["t_end"].as_f64().unwrap_or(0.0),
+                        s["wall_seconds"].as_f64().unwrap_or(0.0),
+                        s["particle_steps_per_second"].as_f64().unwrap_or(0.0),
+                        s["threads"],
+                        r.out.display()
+                    );
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(1)
+                }
+            }
+        }
+    }
+}

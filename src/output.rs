@@ -1,0 +1,150 @@
+//! The one output writer: VTK XML UnstructuredGrid frames (`.vtu`, one vertex cell per
+//! particle: meshio, pyvista and ParaView read it), the `frames.pvd` time index, `series.csv`,
+//! `summary.json` and the resolved `case.toml` (SPEC §5).
+
+use crate::scene::Scene;
+use std::fmt::Write as _;
+use std::fs;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// Point data of one frame, fluid first then ghosts.
+pub struct FrameData<'a> {
+    pub scene: &'a Scene,
+    /// Free-surface flags of the fluid particles, when detection is on.
+    pub free_surface: Option<&'a [bool]>,
+}
+
+fn write_array<W: Write, T: std::fmt::Display>(w: &mut W, name: &str, ty: &str, comps: usize, vals: impl Iterator<Item = T>) -> io::Result<()> {
+    writeln!(w, r#"        <DataArray type="{ty}" Name="{name}" NumberOfComponents="{comps}" format="ascii">"#)?;
+    let mut line = String::with_capacity(256);
+    for (k, v) in vals.enumerate() {
+        write!(line, "{v} ").unwrap();
+        if k % 12 == 11 {
+            writeln!(w, "{}", line.trim_end())?;
+            line.clear();
+        }
+    }
+    if !line.is_empty() {
+        writeln!(w, "{}", line.trim_end())?;
+    }
+    writeln!(w, "        </DataArray>")
+}
+
+/// Writes one `.vtu` frame.
+pub fn write_vtu(path: &Path, d: &FrameData) -> io::Result<()> {
+    let s = d.scene;
+    let f = &s.fluid;
+    let w = &s.walls.set;
+    let (nf, nw) = (f.len(), w.len());
+    let n = nf + nw;
+    let mut o = BufWriter::new(fs::File::create(path)?);
+    writeln!(o, r#"<?xml version="1.0"?>"#)?;
+    writeln!(o, r#"<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">"#)?;
+    writeln!(o, r#"  <UnstructuredGrid>"#)?;
+    writeln!(o, r#"    <Piece NumberOfPoints="{n}" NumberOfCells="{n}">"#)?;
+    writeln!(o, "      <PointData>")?;
+    let cat = |a: &[f64], b: &[f64]| a.iter().chain(b.iter()).map(|v| Num(*v)).collect::<Vec<_>>();
+    let vel = (0..n).flat_map(|i| {
+        let (u, v) = if i < nf { (f.vx[i], f.vy[i]) } else { (w.vx[i - nf], w.vy[i - nf]) };
+        [Num(u), Num(v), Num(0.0)]
+    });
+    write_array(&mut o, "velocity", "Float64", 3, vel)?;
+    write_array(&mut o, "pressure", "Float64", 1, cat(&f.p, &w.p).into_iter())?;
+    write_array(&mut o, "density", "Float64", 1, cat(&f.rho, &w.rho).into_iter())?;
+    write_array(&mut o, "mass", "Float64", 1, cat(&f.mass, &w.mass).into_iter())?;
+    if let (Some(tf), Some(tw)) = (&f.temperature, &w.temperature) {
+        write_array(&mut o, "temperature", "Float64", 1, cat(tf, tw).into_iter())?;
+    }
+    write_array(&mut o, "kind", "Int32", 1, f.kind.iter().chain(w.kind.iter()).map(|&k| k as i32))?;
+    write_array(&mut o, "body", "Int32", 1, f.body.iter().chain(w.body.iter()).copied())?;
+    if let Some(fs) = d.free_surface {
+        write_array(&mut o, "free_surface", "Int32", 1, fs.iter().map(|&b| b as i32).chain(std::iter::repeat(0).take(nw)))?;
+    }
+    writeln!(o, "      </PointData>")?;
+    writeln!(o, "      <Points>")?;
+    let pts = (0..n).flat_map(|i| {
+        let (x, y) = if i < nf { (f.x[i], f.y[i]) } else { (w.x[i - nf], w.y[i - nf]) };
+        [Num(x), Num(y), Num(0.0)]
+    });
+    write_array(&mut o, "Points", "Float64", 3, pts)?;
+    writeln!(o, "      </Points>")?;
+    writeln!(o, "      <Cells>")?;
+    write_array(&mut o, "connectivity", "Int64", 1, 0..n as i64)?;
+    write_array(&mut o, "offsets", "Int64", 1, 1..=n as i64)?;
+    write_array(&mut o, "types", "UInt8", 1, std::iter::repeat(1u8).take(n))?;
+    writeln!(o, "      </Cells>")?;
+    writeln!(o, "    </Piece>")?;
+    writeln!(o, "  </UnstructuredGrid>")?;
+    writeln!(o, "</VTKFile>")?;
+    o.flush()
+}
+
+/// Round-trip formatting of an f64 (shortest representation that reads back exactly).
+struct Num(f64);
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        if self.0.is_finite() {
+            write!(f, "{:?}", self.0)
+        } else {
+            write!(f, "nan")
+        }
+    }
+}
+
+/// The run directory and its files.
+pub struct RunOutput {
+    pub dir: PathBuf,
+    frames: Vec<(f64, String)>,
+    series: Option<BufWriter<fs::File>>,
+    columns: Vec<String>,
+}
+
+impl RunOutput {
+    /// Creates `dir` and `dir/frames`.
+    pub fn create(dir: &Path) -> io::Result<RunOutput> {
+        fs::create_dir_all(dir.join("frames"))?;
+        Ok(RunOutput { dir: dir.to_path_buf(), frames: Vec::new(), series: None, columns: Vec::new() })
+    }
+
+    pub fn write_case(&self, toml_text: &str) -> io::Result<()> {
+        fs::write(self.dir.join("case.toml"), toml_text)
+    }
+
+    /// Writes frame number `k` at time t and updates `frames.pvd`.
+    pub fn write_frame(&mut self, t: f64, d: &FrameData) -> io::Result<()> {
+        let name = format!("frames/frame_{:05}.vtu", self.frames.len());
+        write_vtu(&self.dir.join(&name), d)?;
+        self.frames.push((t, name));
+        let mut s = String::new();
+        s.push_str("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n");
+        for (t, f) in &self.frames {
+            let _ = writeln!(s, "    <DataSet timestep=\"{t:?}\" group=\"\" part=\"0\" file=\"{f}\"/>");
+        }
+        s.push_str("  </Collection>\n</VTKFile>\n");
+        fs::write(self.dir.join("frames.pvd"), s)
+    }
+
+    /// Appends a row to `series.csv`; the first call fixes the columns.
+    pub fn write_series(&mut self, row: &[(&str, f64)]) -> io::Result<()> {
+        if self.series.is_none() {
+            let mut w = BufWriter::new(fs::File::create(self.dir.join("series.csv"))?);
+            self.columns = row.iter().map(|(k, _)| k.to_string()).collect();
+            writeln!(w, "{}", self.columns.join(","))?;
+            self.series = Some(w);
+        }
+        let w = self.series.as_mut().unwrap();
+        debug_assert_eq!(row.len(), self.columns.len());
+        let line: Vec<String> = row.iter().map(|(_, v)| format!("{}", Num(*v))).collect();
+        writeln!(w, "{}", line.join(","))?;
+        w.flush()
+    }
+
+    pub fn write_summary(&self, summary: &serde_json::Value) -> io::Result<()> {
+        fs::write(self.dir.join("summary.json"), serde_json::to_string_pretty(summary).unwrap() + "\n")
+    }
+
+    pub fn frame_count(&self) -> usize {
+        self.frames.len()
+    }
+}

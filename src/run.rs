@@ -1,0 +1,222 @@
+//! The run driver: case → scene → time loop with outputs, health checks and a progress bar.
+
+use crate::case::Case;
+use crate::cases;
+use crate::diagnostics::{check_health, front_x, totals};
+use crate::integrator::Integrator;
+use crate::output::{FrameData, RunOutput};
+use crate::scene::Scene;
+use crate::scheme::Scheme;
+use serde_json::json;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Reads a case from a TOML file path or the name of a shipped case.
+pub fn load_case(arg: &str) -> Result<Case, String> {
+    let path = std::path::Path::new(arg);
+    let text = if path.is_file() {
+        std::fs::read_to_string(path).map_err(|e| format!("cannot read {arg}: {e}"))?
+    } else if let Some(t) = cases::shipped(arg) {
+        t.to_string()
+    } else {
+        let names: Vec<&str> = cases::SHIPPED.iter().map(|(n, _)| *n).collect();
+        return Err(format!("no case file or shipped case named `{arg}` (shipped: {})", names.join(", ")));
+    };
+    Case::parse(&text).map_err(|e| format!("{arg}: {e}"))
+}
+
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    pub out: PathBuf,
+    pub progress: bool,
+}
+
+/// What a finished run reports.
+#[derive(Debug)]
+pub struct RunReport {
+    pub summary: serde_json::Value,
+    pub out: PathBuf,
+}
+
+/// Output times: series rows every `interval`, frames every `frame_every` rows and at the
+/// listed frame times; all are hit exactly by the time step.
+struct Schedule {
+    times: Vec<(f64, bool)>,
+    next: usize,
+}
+
+impl Schedule {
+    fn new(c: &Case) -> Schedule {
+        let o = &c.output;
+        let mut v: Vec<(f64, bool)> = Vec::new();
+        let n = (o.t_end / o.interval + 1e-9).floor() as usize;
+        for k in 0..=n {
+            let frame = o.frame_every > 0 && k % o.frame_every as usize == 0;
+            v.push((k as f64 * o.interval, frame || k == 0));
+        }
+        if o.t_end - n as f64 * o.interval > 1e-9 * o.interval {
+            v.push((o.t_end, true));
+        }
+        if let Some(last) = v.last_mut() {
+            last.1 = true;
+        }
+        let scale = match (o.frame_times_are_t_star, o.t_star_length) {
+            (true, Some(l)) => (l / c.material.gravity[0].hypot(c.material.gravity[1])).sqrt(),
+            _ => 1.0,
+        };
+        for &ft in &o.frame_times {
+            let t = ft * scale;
+            if t > o.t_end {
+                continue;
+            }
+            match v.iter_mut().find(|(s, _)| (s - t).abs() < 1e-9 * o.interval.max(1e-300)) {
+                Some(e) => e.1 = true,
+                None => v.push((t, true)),
+            }
+        }
+        v.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        Schedule { times: v, next: 0 }
+    }
+}
+
+/// Runs a case to `output.t_end`, writing into `opts.out`.
+pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
+    let mut scene = Scene::new(case)?;
+    let mut scheme = Scheme::new(&scene);
+    let mut integ = Integrator::default();
+    let mut out = RunOutput::create(&opts.out).map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
+    out.write_case(&case.to_toml()).map_err(|e| e.to_string())?;
+    let mut sched = Schedule::new(case);
+    let t_end = case.output.t_end;
+    let n_fluid0 = scene.fluid.len();
+    let g = case.material.gravity;
+    let t_star_scale = case.output.t_star_length.map(|l| (g[0].hypot(g[1]) / l).sqrt());
+    let tot0 = totals(&scene);
+    let e0 = tot0.kinetic_energy + tot0.potential_energy;
+    let mut max_rho_dev: f64 = 0.0;
+    let mut max_energy_rise: f64 = f64::NEG_INFINITY;
+    let heat_cols = case.physics.heat;
+    let start = Instant::now();
+    let bar = progress_bar(opts.progress, t_end);
+    let mut last_line = Instant::now();
+    let mut failure: Option<String> = None;
+    loop {
+        let dt = match integ.prepare(&mut scene, &mut scheme) {
+            Ok(dt) => dt,
+            Err(e) => {
+                failure = Some(e);
+                break;
+            }
+        };
+        let t = scene.t;
+        while sched.next < sched.times.len() && sched.times[sched.next].0 <= t + 1e-9 * dt {
+            let (_, frame) = sched.times[sched.next];
+            sched.next += 1;
+            if let Err(e) = check_health(&scene) {
+                failure = Some(e);
+                break;
+            }
+            let tot = totals(&scene);
+            let rho_dev = scene.fluid.rho.iter().map(|r| ((r - scene.eos.rho0) / scene.eos.rho0).abs()).fold(0.0, f64::max);
+            max_rho_dev = max_rho_dev.max(rho_dev);
+            let e = tot.kinetic_energy + tot.potential_energy;
+            max_energy_rise = max_energy_rise.max((e - e0) / e0.abs().max(f64::MIN_POSITIVE));
+            let mut row: Vec<(&str, f64)> = vec![("t", t)];
+            if let Some(s) = t_star_scale {
+                row.push(("t_star", t * s));
+            }
+            row.extend([
+                ("kinetic_energy", tot.kinetic_energy),
+                ("potential_energy", tot.potential_energy),
+                ("mass", tot.mass),
+                ("max_speed", tot.max_speed),
+                ("max_density_deviation", rho_dev),
+                ("dt", dt),
+                ("dt_acoustic", integ.last.acoustic),
+                ("dt_viscous", integ.last.viscous),
+                ("dt_force", integ.last.force),
+            ]);
+            if heat_cols {
+                row.push(("dt_thermal", integ.last.thermal));
+            }
+            if case.physics.free_surface {
+                row.push(("front_x", front_x(&scene)));
+            }
+            row.push(("steps", scene.step as f64));
+            out.write_series(&row).map_err(|e| e.to_string())?;
+            if frame {
+                let fsf = case.physics.free_surface.then_some(&scheme.surface[..]);
+                out.write_frame(t, &FrameData { scene: &scene, free_surface: fsf }).map_err(|e| e.to_string())?;
+            }
+        }
+        if failure.is_some() || t >= t_end - 1e-12 * t_end.max(1.0) {
+            break;
+        }
+        let next_out = sched.times.get(sched.next).map_or(t_end, |x| x.0);
+        let mut dt = dt;
+        if t + dt > next_out {
+            dt = next_out - t;
+        } else if t + 1.5 * dt > next_out {
+            dt = 0.5 * (next_out - t); // avoid a sliver step before an output time
+        }
+        if let Err(e) = integ.step(&mut scene, &mut scheme, dt) {
+            failure = Some(e);
+            break;
+        }
+        if scene.step % 25 == 0 {
+            scene.sort_fluid();
+        }
+        if let Some(b) = &bar {
+            b.set_position((1000.0 * scene.t / t_end.max(1e-300)) as u64);
+            b.set_message(format!("t = {:.4e}, step {}, {:.0} steps/s", scene.t, scene.step, scene.step as f64 / start.elapsed().as_secs_f64()));
+        } else if opts.progress && last_line.elapsed().as_secs() >= 30 {
+            last_line = Instant::now();
+            eprintln!("t = {:.4e} / {:.4e}, step {}, {:.0} steps/s", scene.t, t_end, scene.step, scene.step as f64 / start.elapsed().as_secs_f64());
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let n_total = (scene.fluid.len() + scene.walls.len()) as f64;
+    let tot = totals(&scene);
+    let mut summary = json!({
+        "case": case.case.name,
+        "dx": scene.dx,
+        "h": scene.kernel.h,
+        "c0": scene.eos.c0,
+        "particles": n_fluid0,
+        "wall_particles": scene.walls.len(),
+        "steps": scene.step,
+        "t_end": scene.t,
+        "wall_seconds": wall,
+        "particle_steps_per_second": if wall > 0.0 { n_total * scene.step as f64 / wall } else { 0.0 },
+        "threads": rayon::current_num_threads(),
+        "status": if failure.is_some() { "unstable" } else { "ok" },
+        "metrics": {
+            "mass_change_relative": (tot.mass - tot0.mass) / tot0.mass,
+            "max_density_deviation": max_rho_dev,
+            "max_mechanical_energy_rise_relative": max_energy_rise,
+        },
+    });
+    if let Some(e) = &failure {
+        summary["error"] = json!(e);
+        let fsf = case.physics.free_surface.then_some(&scheme.surface[..]);
+        let _ = out.write_frame(scene.t, &FrameData { scene: &scene, free_surface: fsf.filter(|s| s.len() == scene.fluid.len()) });
+    }
+    out.write_summary(&summary).map_err(|e| e.to_string())?;
+    match failure {
+        Some(e) => Err(format!("{e}\n(outputs so far, and the state at the failure as the last frame, are in {})", opts.out.display())),
+        None => Ok(RunReport { summary, out: opts.out.clone() }),
+    }
+}
+
+fn progress_bar(on: bool, t_end: f64) -> Option<indicatif::ProgressBar> {
+    if !on || !std::io::stderr().is_terminal() || t_end <= 0.0 {
+        return None;
+    }
+    let b = indicatif::ProgressBar::new(1000);
+    b.set_style(indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% ETA {eta} {msg}").unwrap());
+    Some(b)
+}

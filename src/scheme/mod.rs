@@ -1,0 +1,301 @@
+//! The δ-SPH scheme of SPEC §1 as two gather passes over the fluid (ARCHITECTURE):
+//! pass 1 — `L_i`, λ_i, normals, ⟨∇ρ⟩ᴸ_i (only when δ, free-surface detection or shifting need
+//! them), then the free-surface flags and region; pass 2 — one fused loop for dρ/dt (5, 8–9),
+//! du/dt (6, 10–11), dT/dt (7) and the shifting sum (12). Terms a case leaves off are skipped
+//! by flags fixed at start-up.
+
+pub mod continuity;
+pub mod energy;
+pub mod eos;
+pub mod free_surface;
+pub mod momentum;
+pub mod shifting;
+
+use crate::operators::{f_ij, invert_or_identity, min_eigenvalue};
+use crate::scene::Scene;
+use nalgebra::Matrix2;
+use rayon::prelude::*;
+
+/// Which terms are on (from `[physics]`).
+#[derive(Clone, Copy, Debug)]
+pub struct Terms {
+    pub viscosity: bool,
+    pub delta_sph: bool,
+    pub artificial_viscosity: bool,
+    pub shifting: bool,
+    pub free_surface: bool,
+    pub heat: bool,
+}
+
+/// Pass-1 results per fluid particle.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Geometry {
+    /// Correction matrix L_i, row-major.
+    pub l: [f64; 4],
+    pub lambda: f64,
+    /// Kernel sum Σ W V (fluid and ghosts).
+    pub gamma: f64,
+    pub normal: [f64; 2],
+    pub grad_rho: [f64; 2],
+}
+
+/// Pass-2 results per fluid particle.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Rates {
+    pub drho: f64,
+    pub ax: f64,
+    pub ay: f64,
+    pub dtemp: f64,
+    /// Shifting sum of eq. 12 (before scaling).
+    pub shift: [f64; 2],
+}
+
+pub struct Scheme {
+    pub terms: Terms,
+    pub geo: Vec<Geometry>,
+    pub rates: Vec<Rates>,
+    pub surface: Vec<bool>,
+    pub fs_region: Vec<bool>,
+    pub vol: Vec<f64>,
+    mu: f64,
+    conductivity_over_cp: f64,
+    delta: f64,
+    alpha: f64,
+    inv_w_dx: f64,
+}
+
+impl Scheme {
+    pub fn new(scene: &Scene) -> Scheme {
+        let c = &scene.case;
+        let p = &c.physics;
+        let terms = Terms {
+            viscosity: p.viscosity,
+            delta_sph: p.delta_sph,
+            artificial_viscosity: p.artificial_viscosity,
+            shifting: p.shifting,
+            free_surface: p.free_surface,
+            heat: p.heat,
+        };
+        Scheme {
+            terms,
+            geo: Vec::new(),
+            rates: Vec::new(),
+            surface: Vec::new(),
+            fs_region: Vec::new(),
+            vol: Vec::new(),
+            mu: c.material.rho0 * c.material.nu,
+            conductivity_over_cp: match (c.material.conductivity, c.material.cp) {
+                (Some(k), Some(cp)) => k / cp,
+                _ => 0.0,
+            },
+            delta: c.numerics.delta,
+            alpha: c.numerics.alpha,
+            inv_w_dx: 1.0 / scene.kernel.w(scene.dx),
+        }
+    }
+
+    fn needs_geometry(&self) -> bool {
+        self.terms.delta_sph || self.terms.free_surface || self.terms.shifting
+    }
+
+    /// Grid, ghosts, pass 1 and pass 2 at the scene's current state.
+    pub fn evaluate(&mut self, s: &mut Scene) -> Result<(), String> {
+        s.rebuild_fluid_grid()?;
+        let n = s.fluid.len();
+        s.fluid_volumes(&mut self.vol);
+        s.walls.update(&s.kernel, &s.fluid, &self.vol, &s.fluid_grid, s.case.material.gravity, &s.eos);
+        self.geo.resize(n, Geometry::default());
+        self.rates.resize(n, Rates::default());
+        self.surface.resize(n, false);
+        self.fs_region.resize(n, false);
+        if self.needs_geometry() {
+            self.pass_geometry(s);
+            if self.terms.free_surface {
+                self.detect_free_surface(s);
+            }
+        }
+        self.pass_rates(s);
+        Ok(())
+    }
+
+    /// Pass 1: L_i, λ_i, Γ_i, the normal and ⟨∇ρ⟩ᴸ_i, over fluid and ghosts.
+    fn pass_geometry(&mut self, s: &Scene) {
+        let k = &s.kernel;
+        let f = &s.fluid;
+        let w = &s.walls.set;
+        let vol = &self.vol;
+        let r2max = k.support2();
+        self.geo.par_iter_mut().enumerate().for_each(|(i, g)| {
+            let (xi, yi, rhoi) = (f.x[i], f.y[i], f.rho[i]);
+            let mut b = [0.0; 3];
+            let mut gam = 0.0;
+            let mut sg = [0.0; 2];
+            let mut gr = [0.0; 2];
+            let mut acc = |dx: f64, dy: f64, r2: f64, vj: f64, drho: f64| {
+                let r = r2.sqrt();
+                let gf = k.grad_factor(r);
+                let c = -gf * vj;
+                b[0] += c * dx * dx;
+                b[1] += c * dx * dy;
+                b[2] += c * dy * dy;
+                gam += k.w(r) * vj;
+                sg[0] += gf * dx * vj;
+                sg[1] += gf * dy * vj;
+                gr[0] += drho * gf * dx * vj;
+                gr[1] += drho * gf * dy * vj;
+            };
+            s.fluid_grid.for_each_near(&f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], f.rho[j] - rhoi));
+            s.wall_grid.for_each_near(&w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, w.mass[j] / w.rho[j], w.rho[j] - rhoi));
+            let bm = Matrix2::new(b[0], b[1], b[1], b[2]);
+            let l = invert_or_identity(&bm);
+            let nv = l * nalgebra::Vector2::new(sg[0], sg[1]);
+            let nn = nv.norm();
+            g.l = [l[(0, 0)], l[(0, 1)], l[(1, 0)], l[(1, 1)]];
+            g.lambda = min_eigenvalue(&bm);
+            g.gamma = gam;
+            g.normal = if nn > 0.0 { [-nv.x / nn, -nv.y / nn] } else { [0.0, 0.0] };
+            let grv = l * nalgebra::Vector2::new(gr[0], gr[1]);
+            g.grad_rho = [grv.x, grv.y];
+        });
+    }
+
+    /// λ criterion with the scan region, then the region F_s within 2h of a surface particle.
+    fn detect_free_surface(&mut self, s: &Scene) {
+        use free_surface::*;
+        let k = &s.kernel;
+        let h = k.h;
+        let f = &s.fluid;
+        let w = &s.walls.set;
+        let geo = &self.geo;
+        let r2max = k.support2();
+        self.surface.par_iter_mut().enumerate().for_each(|(i, fs)| {
+            let g = &geo[i];
+            *fs = if g.lambda <= LAMBDA_SURFACE {
+                true
+            } else if g.lambda > LAMBDA_INTERIOR {
+                false
+            } else {
+                let mut blocked = false;
+                let n = g.normal;
+                s.fluid_grid.for_each_near(&f.x, &f.y, f.x[i], f.y[i], r2max, |j, dx, dy, r2| {
+                    if j != i && in_scan_region(h, n, dx, dy, r2) {
+                        blocked = true;
+                    }
+                });
+                if !blocked {
+                    s.wall_grid.for_each_near(&w.x, &w.y, f.x[i], f.y[i], r2max, |_, dx, dy, r2| {
+                        if in_scan_region(h, n, dx, dy, r2) {
+                            blocked = true;
+                        }
+                    });
+                }
+                !blocked
+            };
+        });
+        let surf = &self.surface;
+        self.fs_region.par_iter_mut().enumerate().for_each(|(i, r)| {
+            let mut near = surf[i];
+            if !near {
+                s.fluid_grid.for_each_near(&f.x, &f.y, f.x[i], f.y[i], r2max, |j, _, _, _| near |= surf[j]);
+            }
+            *r = near;
+        });
+    }
+
+    /// Pass 2: the fused rates.
+    fn pass_rates(&mut self, s: &Scene) {
+        let t = self.terms;
+        let k = &s.kernel;
+        let h = k.h;
+        let f = &s.fluid;
+        let wl = &s.walls;
+        let w = &wl.set;
+        let vol = &self.vol;
+        let geo = &self.geo;
+        let fsr = &self.fs_region;
+        let r2max = k.support2();
+        let c0 = s.eos.c0;
+        let rho0 = s.eos.rho0;
+        let g = s.case.material.gravity;
+        let (mu, kcp, delta, alpha, inv_w_dx) = (self.mu, self.conductivity_over_cp, self.delta, self.alpha, self.inv_w_dx);
+        let ft = f.temperature.as_deref();
+        let wt = w.temperature.as_deref();
+        self.rates.par_iter_mut().enumerate().for_each(|(i, out)| {
+            let (xi, yi, rhoi, pi) = (f.x[i], f.y[i], f.rho[i], f.p[i]);
+            let ui = [f.vx[i], f.vy[i]];
+            let inv_rho = 1.0 / rhoi;
+            let nu_i = mu * inv_rho;
+            let av_coef = alpha * c0 * h * rho0 * inv_rho;
+            let kappa_i = kcp * inv_rho;
+            let ti = ft.map_or(0.0, |tt| tt[i]);
+            let gi = geo.get(i).map_or([0.0; 2], |g| g.grad_rho);
+            let fs_i = fsr[i];
+            let mut r = Rates::default();
+            let mut dsum = 0.0;
+            s.fluid_grid.for_each_near(&f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| {
+                if j == i {
+                    return;
+                }
+                let rr = r2.sqrt();
+                let gf = k.grad_factor(rr);
+                let vj = vol[j];
+                let du = [f.vx[j] - ui[0], f.vy[j] - ui[1]];
+                r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
+                let a = momentum::pressure_pair(inv_rho, pi, f.p[j], gf, dx, dy, vj);
+                r.ax += a[0];
+                r.ay += a[1];
+                let fij = if t.viscosity || t.delta_sph || t.heat { f_ij(k, r2) } else { 0.0 };
+                if t.delta_sph {
+                    dsum += continuity::delta_pair(rhoi, f.rho[j], gi, geo[j].grad_rho, fij, dx, dy, vj);
+                }
+                if t.viscosity {
+                    let a = momentum::viscous_pair(nu_i, fij, [-du[0], -du[1]], vj);
+                    r.ax += a[0];
+                    r.ay += a[1];
+                }
+                if t.artificial_viscosity && (fs_i || fsr[j]) {
+                    let a = momentum::artificial_viscosity_pair(av_coef, du, gf, dx, dy, r2, vj);
+                    r.ax += a[0];
+                    r.ay += a[1];
+                }
+                if let Some(ft) = ft {
+                    r.dtemp += energy::conduction_pair(kappa_i, fij, ti, ft[j], vj);
+                }
+                if t.shifting {
+                    let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, f.mass[j], rhoi, f.rho[j]);
+                    r.shift[0] += sp[0];
+                    r.shift[1] += sp[1];
+                }
+            });
+            s.wall_grid.for_each_near(&w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
+                let rr = r2.sqrt();
+                let gf = k.grad_factor(rr);
+                let vj = w.mass[j] / w.rho[j];
+                // continuity sees the wall's own velocity (Adami 2012)
+                let du = [w.vx[j] - ui[0], w.vy[j] - ui[1]];
+                r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
+                let a = momentum::pressure_pair(inv_rho, pi, w.p[j], gf, dx, dy, vj);
+                r.ax += a[0];
+                r.ay += a[1];
+                let fij = if t.viscosity || t.heat { f_ij(k, r2) } else { 0.0 };
+                if t.viscosity {
+                    let a = momentum::viscous_pair(nu_i, fij, [ui[0] - wl.visc_vx[j], ui[1] - wl.visc_vy[j]], vj);
+                    r.ax += a[0];
+                    r.ay += a[1];
+                }
+                if let (Some(_), Some(wt)) = (ft, wt) {
+                    r.dtemp += energy::conduction_pair(kappa_i, fij, ti, wt[j], vj);
+                }
+                if t.shifting {
+                    let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, w.mass[j], rhoi, w.rho[j]);
+                    r.shift[0] += sp[0];
+                    r.shift[1] += sp[1];
+                }
+            });
+            r.drho += delta * h * c0 * dsum;
+            r.ax += g[0];
+            r.ay += g[1];
+            *out = r;
+        });
+    }
+}
