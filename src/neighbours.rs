@@ -86,8 +86,12 @@ impl CellGrid {
         for (d, v) in [x, y].into_iter().enumerate() {
             let k = self.coord(d, v);
             let n = self.n[d] as i64;
-            c[d] = if self.period[d].is_some() {
-                k.rem_euclid(n) as usize
+            c[d] = if let Some(l) = self.period[d] {
+                // periodic coordinates must be wrapped into [lo, lo + L)
+                if v < self.lo[d] || v >= self.lo[d] + l {
+                    return None;
+                }
+                k.clamp(0, n - 1) as usize
             } else if (0..n).contains(&k) {
                 k as usize
             } else if v == self.lo[d] + self.n[d] as f64 * self.cell[d] {
@@ -209,6 +213,13 @@ pub fn wrap_coordinate(v: f64, lo: f64, period: f64) -> f64 {
     } else if w >= lo + period {
         w -= period;
     }
+    if w >= lo + period || w < lo {
+        // rounding at the seam, or a jump of more than one period
+        w = lo + (w - lo).rem_euclid(period);
+        if w >= lo + period {
+            w = lo;
+        }
+    }
     w
 }
 
@@ -255,6 +266,11 @@ mod tests {
             y.push(lo[1] + k as f64 * 0.12);
         }
         let period = g.period();
+        for (v, d) in [(&mut x, 0), (&mut y, 1)] {
+            if let Some(l) = period[d] {
+                v.iter_mut().for_each(|c| *c = wrap_coordinate(*c, lo[d], l));
+            }
+        }
         g.build(&x, &y).unwrap();
         for i in 0..x.len() {
             let mut got = Vec::new();

@@ -1,0 +1,94 @@
+//! `thermosph check`: every faulty case gives a clear error that names the key; every shipped
+//! case is valid.
+
+use std::process::Command;
+use thermosph::case::Case;
+
+const GOOD: &str = include_str!("../cases/hydrostatic.toml");
+
+fn err_of(text: &str) -> String {
+    Case::parse(text).expect_err("this case must be rejected").to_string()
+}
+
+#[test]
+fn shipped_cases_are_valid() {
+    for (name, text) in thermosph::cases::SHIPPED {
+        let c = Case::parse(text).unwrap_or_else(|e| panic!("shipped case {name}: {e}"));
+        assert_eq!(&c.case.name, name, "a shipped case is named after its file");
+        // the resolved case reads back the same
+        let again = Case::parse(&c.to_toml()).unwrap();
+        assert_eq!(again.to_toml(), c.to_toml());
+    }
+}
+
+#[test]
+fn unknown_key_is_named() {
+    let e = err_of(&GOOD.replace("h_over_dx = 2.0", "h_over_dx = 2.0\nsmoothing = 3"));
+    assert!(e.contains("numerics") && e.contains("unknown field `smoothing`"), "{e}");
+}
+
+#[test]
+fn missing_required_key_is_named() {
+    let e = err_of(&GOOD.replace("rho0 = 1000.0", ""));
+    assert!(e.contains("material") && e.contains("missing field `rho0`"), "{e}");
+}
+
+#[test]
+fn non_positive_h_over_dx_is_rejected_with_range() {
+    for v in ["0.0", "-1.5"] {
+        let e = err_of(&GOOD.replace("h_over_dx = 2.0", &format!("h_over_dx = {v}")));
+        assert!(e.contains("`numerics.h_over_dx`") && e.contains("allowed range [1, 3]"), "{e}");
+    }
+}
+
+#[test]
+fn body_overlapping_fluid_is_rejected() {
+    let text = format!("{GOOD}\n[[body]]\nshape = \"circle\"\ncenter = [1.0, 0.5]\ndiameter = 0.2\n");
+    let e = err_of(&text);
+    assert!(e.contains("`body[0]`") && e.contains("overlaps fluid[0]"), "{e}");
+    // allowed when the block is told to fill around bodies
+    let ok = text.replace("hydrostatic = true", "hydrostatic = true\nexclude_bodies = true");
+    Case::parse(&ok).unwrap();
+}
+
+#[test]
+fn not_toml_is_rejected() {
+    let e = err_of("this is { not toml");
+    assert!(e.contains("TOML parse error"), "{e}");
+}
+
+#[test]
+fn impossible_values_are_rejected() {
+    let cases = [
+        (GOOD.replace("width = 2.0\nheight", "width = -2.0\nheight"), "domain.width"),
+        (GOOD.replace("max = [2.0, 1.0]", "max = [2.0, 0.0]"), "fluid[0].max"),
+        (GOOD.replace("max = [2.0, 1.0]", "max = [2.5, 1.0]"), "fluid[0]"),
+        (GOOD.replace("dx = 0.025", "dx = 0.0"), "numerics.dx"),
+        (GOOD.replace("cfl = 0.25", "cfl = 1.5"), "numerics.cfl"),
+        (GOOD.replace("c0_factor = 10.0", "c0_factor = 3.0"), "numerics.c0_factor"),
+        (GOOD.replace("interval = 0.1", "interval = 0.0"), "output.interval"),
+        (GOOD.replace("walls = [\"left\", \"right\", \"bottom\"]", "walls = [\"left\", \"left\"]"), "domain.walls"),
+        (GOOD.replace("\nviscosity = true", "\nheat = true\nviscosity = true"), "material.cp"),
+    ];
+    for (text, key) in cases {
+        let e = err_of(&text);
+        assert!(e.contains(&format!("`{key}`")), "expected an error naming `{key}`, got: {e}");
+    }
+}
+
+#[test]
+fn check_command_exit_codes() {
+    let exe = env!("CARGO_BIN_EXE_thermosph");
+    let ok = Command::new(exe).args(["check", "hydrostatic"]).output().unwrap();
+    assert!(ok.status.success());
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, GOOD.replace("h_over_dx = 2.0", "h_over_dx = -1.0")).unwrap();
+    let out = Command::new(exe).args(["check", bad.to_str().unwrap()]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(msg.contains("numerics.h_over_dx"), "{msg}");
+    let none = Command::new(exe).args(["check", "no_such_case"]).output().unwrap();
+    assert_eq!(none.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&none.stderr).contains("shipped:"));
+}

@@ -1,0 +1,71 @@
+//! A written frame reads back in an independent reader (vtkio) with the right counts and fields.
+
+use std::process::Command;
+use vtkio::model::{Attribute, DataSet, IOBuffer, Piece};
+
+fn values(buf: &IOBuffer) -> Vec<f64> {
+    match buf {
+        IOBuffer::F64(v) => v.clone(),
+        IOBuffer::I32(v) => v.iter().map(|&x| x as f64).collect(),
+        IOBuffer::I64(v) => v.iter().map(|&x| x as f64).collect(),
+        IOBuffer::U8(v) => v.iter().map(|&x| x as f64).collect(),
+        other => panic!("unexpected buffer type {other:?}"),
+    }
+}
+
+#[test]
+fn frame_zero_reads_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("hydro");
+    let st = Command::new(env!("CARGO_BIN_EXE_thermosph"))
+        .args(["run", "hydrostatic", "--t-end", "0", "--quiet", "--out", out.to_str().unwrap()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    for f in ["summary.json", "series.csv", "case.toml", "frames.pvd", "frames/frame_00000.vtu"] {
+        assert!(out.join(f).is_file(), "missing {f}");
+    }
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let nf = summary["particles"].as_u64().unwrap() as usize;
+    let nw = summary["wall_particles"].as_u64().unwrap() as usize;
+    // hydrostatic: 2 m × 1 m at Δx = 0.025 → 80 × 40 fluid particles
+    assert_eq!(nf, 3200);
+    // left/right walls 4 layers × (40·1.2 + 4) rows, bottom 4 layers × 80
+    assert_eq!(nw, 2 * 4 * 52 + 4 * 80);
+
+    let vtk = vtkio::Vtk::import(out.join("frames/frame_00000.vtu")).expect("vtkio reads the frame");
+    let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else { panic!("not an UnstructuredGrid") };
+    let Piece::Inline(p) = &pieces[0] else { panic!("piece not inline") };
+    assert_eq!(p.num_points(), nf + nw);
+    assert_eq!(p.cells.types.len(), nf + nw);
+    let mut names = Vec::new();
+    let mut kind = Vec::new();
+    let mut pressure = Vec::new();
+    let mut body = Vec::new();
+    for a in &p.data.point {
+        if let Attribute::DataArray(d) = a {
+            names.push(d.name.clone());
+            let v = values(&d.data);
+            let comps = d.elem.num_comp() as usize;
+            assert_eq!(v.len(), comps * (nf + nw), "field {}", d.name);
+            match d.name.as_str() {
+                "kind" => kind = v,
+                "pressure" => pressure = v,
+                "body" => body = v,
+                _ => {}
+            }
+        }
+    }
+    for f in ["velocity", "pressure", "density", "kind", "body", "free_surface"] {
+        assert!(names.iter().any(|n| n == f), "field {f} missing from {names:?}");
+    }
+    assert!(!names.iter().any(|n| n == "temperature"), "an isothermal case writes no temperature");
+    assert_eq!(kind.iter().filter(|&&k| k == 0.0).count(), nf);
+    assert_eq!(kind.iter().filter(|&&k| k == 1.0).count(), nw);
+    assert!(body.iter().all(|&b| b == -1.0));
+    // hydrostatic start: the deepest fluid particle holds ρ0 g (H − Δx/2)
+    let pmax = pressure[..nf].iter().cloned().fold(f64::MIN, f64::max);
+    assert!((pmax - 1000.0 * 9.81 * (1.0 - 0.0125)).abs() < 1e-6 * pmax);
+    let pvd = std::fs::read_to_string(out.join("frames.pvd")).unwrap();
+    assert!(pvd.contains("frames/frame_00000.vtu") && pvd.contains("timestep=\"0.0\""));
+}
