@@ -301,7 +301,14 @@ def main(argv=None):
         t_min = min(samples) if samples else ts[0]
         win = shedding_window(ts, cl, t_min)
         if win is None:
-            raise RuntimeError("fewer than two whole shedding periods in the run")
+            # too short for shedding statistics (e.g. the smoke test): averages over the second
+            # half of the run, no Strouhal number
+            print("extract.py: fewer than two whole shedding periods; averages over the second "
+                  "half of the run, strouhal = null", file=sys.stderr)
+            ta, tb = 0.5 * t_last, t_last
+            win = dict(t_start=ta, t_end=tb, n_periods=0, periods=[float("nan")],
+                       amplitudes=[0.5 * (max(c for t, c in zip(ts, cl) if t >= ta) -
+                                          min(c for t, c in zip(ts, cl) if t >= ta))])
         ta, tb = win["t_start"], win["t_end"]
         metrics["cd_mean"] = time_average(ts, cd, ta, tb)
         seg_cd = [c for t, c in zip(ts, cd) if ta <= t <= tb]
@@ -309,18 +316,19 @@ def main(argv=None):
         metrics["cl_amplitude"] = sum(win["amplitudes"]) / len(win["amplitudes"])
         cl_ms = time_average(ts, [c * c for c in cl], ta, tb)
         metrics["cl_rms"] = math.sqrt(cl_ms)
-        metrics["strouhal"] = win["n_periods"] * D / ((tb - ta) * U_INF)
+        metrics["strouhal"] = win["n_periods"] * D / ((tb - ta) * U_INF) if win["n_periods"] else None
         metrics["nu_mean"] = time_average(tg, nu_t, ta, tb)
         metrics["recirculation_length"] = None
         metrics["window"] = dict(rule="whole Cl periods (upward zero crossings); from the last "
-                                      "one back while period and amplitude are within 1% of the "
+                                      "one back while period and amplitude are within 1%% of the "
                                       "last, at most %d" % MAX_PERIODS,
                                  t_start=ta, t_end=tb, n_periods=win["n_periods"],
-                                 period_spread=(max(win["periods"]) - min(win["periods"])) /
-                                 (sum(win["periods"]) / len(win["periods"])),
+                                 period_spread=((max(win["periods"]) - min(win["periods"])) /
+                                                (sum(win["periods"]) / len(win["periods"])))
+                                 if win["n_periods"] else None,
                                  amplitude_spread=(max(win["amplitudes"]) - min(win["amplitudes"])) /
                                  metrics["cl_amplitude"])
-        sel = [t for t in samples if ta <= t < tb]
+        sel = [t for t in samples if ta <= t < tb] or ([max(samples)] if samples else [])
     else:
         # drift over the last 10 time units (pimpleFoam) or the last 10 % of the iterations
         t10 = t_last - (0.1 * t_last if steady_solver else 10.0)

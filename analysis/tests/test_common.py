@@ -1,0 +1,116 @@
+"""Known-answer tests of analysis/common.py."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+import common
+
+
+def test_strouhal_of_a_pure_sine_crossings_and_fft():
+    f = 0.1667
+    t = np.arange(0.0, 120.0, 0.01)
+    cl = 0.33 * np.sin(2 * np.pi * f * t + 0.4)
+    assert common.strouhal(t, cl) == pytest.approx(f, rel=1e-4)
+    assert common.strouhal(t, cl, method="fft") == pytest.approx(f, rel=5e-3)
+    # D and U scale it: St = f D / U
+    assert common.strouhal(t, cl, d=2.0, u=4.0) == pytest.approx(f * 0.5, rel=1e-4)
+
+
+def test_strouhal_ignores_the_startup_before_t_min():
+    t = np.arange(0.0, 100.0, 0.01)
+    cl = np.where(t < 30, 0.05 * np.sin(2 * np.pi * 0.31 * t), 0.3 * np.sin(2 * np.pi * 0.2 * t))
+    assert common.strouhal(t, cl, t_min=30.0) == pytest.approx(0.2, rel=1e-3)
+
+
+def test_strouhal_of_a_constant_is_nan():
+    t = np.linspace(0, 10, 100)
+    assert math.isnan(common.strouhal(t, np.ones_like(t)))
+
+
+def test_amplitude_and_rms_of_a_sine():
+    t = np.arange(0.0, 60.0, 0.005)
+    cl = 0.31 * np.sin(2 * np.pi * 0.25 * t) + 0.02
+    assert common.amplitude(t, cl) == pytest.approx(0.31, rel=1e-3)
+    assert common.rms(t, cl, 0.0, 56.0) == pytest.approx(0.31 / math.sqrt(2), rel=1e-3)
+    s, e, a = common.shedding_periods(t, cl)
+    assert np.allclose(e - s, 4.0, rtol=1e-4)
+    assert len(a) >= 13
+
+
+def test_time_average():
+    t = np.linspace(0.0, 2.0, 201)
+    assert common.time_average(t, 3.0 * t) == pytest.approx(3.0, rel=1e-12)
+    assert common.time_average(t, t ** 2, 1.0, 2.0) == pytest.approx(7.0 / 3.0, rel=1e-4)
+
+
+def test_curve_distance_of_known_curves():
+    x = np.linspace(0.0, 2 * np.pi, 400)
+    d = common.curve_distance(x, np.sin(x) + 0.1, x, np.sin(x))
+    assert d["rms"] == pytest.approx(0.1, rel=1e-9)
+    assert d["max"] == pytest.approx(0.1, rel=1e-9)
+    assert d["mean"] == pytest.approx(0.1, rel=1e-9)
+    # y = x against y = x^2 on [0, 1]: L2 = sqrt(int (x - x^2)^2) = sqrt(1/30), max 1/4
+    xa = np.linspace(0.0, 1.0, 3001)
+    d = common.curve_distance(xa, xa, xa, xa ** 2, n=20001)
+    assert d["rms"] == pytest.approx(math.sqrt(1.0 / 30.0), rel=1e-4)
+    assert d["max"] == pytest.approx(0.25, rel=1e-4)
+    # different sampling and only partial overlap: distance measured on [0.5, 1]
+    d = common.curve_distance(np.linspace(0.5, 3, 50), 2 * np.ones(50), xa, np.ones_like(xa))
+    assert (d["x_min"], d["x_max"]) == (0.5, 1.0)
+    assert d["rel_rms"] == pytest.approx(1.0)
+
+
+def test_nusselt_from_a_linear_profile_is_exact():
+    n = np.linspace(0.0, 0.05, 6)
+    T = 330.0 - 600.0 * n            # dT/dn = -600 -> Nu = 600 * 1 / 30 = 20
+    assert common.nusselt_from_profile(n, T, 330.0, 300.0) == pytest.approx(20.0, rel=1e-10)
+    assert common.nusselt_from_profile(n, T, 330.0, 300.0, order=1) == pytest.approx(20.0, rel=1e-10)
+    assert common.nusselt_from_profile(n, T, 330.0, 300.0, d=0.2) == pytest.approx(4.0, rel=1e-10)
+
+
+def test_nusselt_from_the_conduction_profile_around_a_cylinder():
+    # steady conduction between r = R (T_w) and r = R_o (T_inf): T = T_w - dT ln(r/R)/ln(R_o/R);
+    # Nu = D (-dT/dr)|_R / dT = 2 / ln(R_o/R)
+    R, Ro = 0.5, 5.0
+    n = np.linspace(0.0, 0.02, 9)
+    T = 330.0 - 30.0 * np.log((R + n) / R) / np.log(Ro / R)
+    exact = 2.0 / math.log(Ro / R)
+    assert common.nusselt_from_profile(n, T, 330.0, 300.0, order=2) == pytest.approx(exact, rel=1e-4)
+    # a first-order (two-point) estimate is visibly worse, the error shrinks with the spacing
+    e1 = abs(common.nusselt_from_profile(n[:2], T[:2], 330.0, 300.0, order=1) / exact - 1)
+    assert 1e-4 < e1 < 1e-2
+
+
+def test_fold_theta_and_profile():
+    assert np.allclose(common.fold_theta([0, 90, 180, 270, 359, -90, 450]),
+                       [0, 90, 180, 90, 1, 90, 90])
+    th, v = common.fold_profile([10, 350, 90, 270], [1.0, 3.0, 5.0, 7.0])
+    assert np.allclose(th, [10, 90]) and np.allclose(v, [2.0, 6.0])
+
+
+def test_relative_error_and_mesh_changes():
+    assert common.relative_error(1.05, 1.0) == pytest.approx(0.05)
+    assert common.relative_error(-1.1, -1.0) == pytest.approx(-0.1)
+    assert math.isnan(common.relative_error(None, 1.0))
+    assert math.isnan(common.relative_error(1.0, 0.0))
+    assert common.mesh_changes([1.0, 1.1, 1.21]) == pytest.approx([0.1, 0.1])
+
+
+def test_readers(tmp_path):
+    (tmp_path / "series.csv").write_text("t,cd,cl,nu_mean\n0,1.5,0.0,5\n0.1,1.4,0.1,5.1\n")
+    (tmp_path / "nu_local.csv").write_text("theta_deg,nu\n350,4\n10,6\n180,1\n")
+    (tmp_path / "summary.json").write_text(json.dumps({"case": "c", "metrics": {"cd_mean": 1.4}}))
+    s = common.read_series(str(tmp_path))
+    assert list(s) == ["t", "cd", "cl", "nu_mean"] and s["cd"][1] == 1.4
+    th, nu = common.read_nu_local(str(tmp_path))
+    assert list(th) == [10, 180, 350]
+    th, nu = common.read_nu_local(str(tmp_path), fold=True)
+    assert list(th) == [10, 180] and list(nu) == [5, 1]
+    assert common.read_metrics(str(tmp_path)) == {"cd_mean": 1.4}
+    (tmp_path / "summary.json").unlink()
+    (tmp_path / "metrics.json").write_text(json.dumps({"cd_mean": 1.5, "mesh": "fine"}))
+    assert common.read_metrics(str(tmp_path))["cd_mean"] == 1.5
+    with pytest.raises(ValueError):
+        common.read_series(str(tmp_path / "nu_local.csv"))

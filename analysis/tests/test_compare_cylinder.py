@@ -1,0 +1,120 @@
+"""compare_cylinder.py end to end on synthetic SPH runs and references with known answers."""
+import json
+import os
+
+import numpy as np
+import pytest
+
+import common
+import compare_cylinder
+import synthetic
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+COMMITTED_REF = os.path.join(REPO, "openfoam_ref", "results", "heated_cylinder")
+
+
+def test_synthetic_run_has_the_sph_layout(tmp_path):
+    m = synthetic.write_sph_cylinder_run(str(tmp_path), st=0.2, cl_amp=0.3)
+    s = common.read_summary(str(tmp_path))
+    for key in ("case", "dx", "particles", "steps", "t_end", "wall_seconds",
+                "particle_steps_per_second", "threads", "metrics"):
+        assert key in s
+    series = common.read_series(str(tmp_path))
+    for col in ("t", "cd", "cl", "nu_mean", "fx_0", "fy_0", "q_0", "kinetic_energy", "mass"):
+        assert col in series
+    # the signals carry the metrics they claim
+    t, cl = series["t"], series["cl"]
+    assert common.strouhal(t, cl, t_min=30) == pytest.approx(m["strouhal"], rel=2e-3)
+    assert common.amplitude(t, cl, t_min=30) == pytest.approx(m["cl_amplitude"], rel=2e-3)
+    th, nu = common.read_nu_local(str(tmp_path))
+    assert th[0] == 0 and th[-1] == 180 and nu[0] > nu[-1] > nu[len(nu) // 2] * 0.5
+
+
+def test_compare_end_to_end_known_errors(tmp_path):
+    ref_root = tmp_path / "ref"
+    for mesh, cd in (("coarse", 1.52), ("medium", 1.49), ("fine", 1.48)):
+        synthetic.write_reference_cylinder(str(ref_root / "re100" / mesh), cd=cd, st=0.18,
+                                           cl_amp=0.36, nu=5.3, mesh=mesh)
+    sph = tmp_path / "sph_dx0.02"
+    # SPH: Cd +5 %, St -5 %, Cl amplitude +10 %, Nu -2 % relative to the fine reference
+    synthetic.write_sph_cylinder_run(str(sph), cd=1.48 * 1.05, st=0.18 * 0.95, cl_amp=0.36 * 1.1,
+                                     nu=5.3 * 0.98)
+    out = tmp_path / "out"
+    rc = compare_cylinder.main([str(sph), "--ref", str(ref_root), "--re", "100", "--out", str(out)])
+    assert rc == 0
+    for f in ("comparison.md", "comparison.json", "cd_cl.png", "nu_local.png"):
+        assert (out / f).stat().st_size > 0, f
+    res = json.loads((out / "comparison.json").read_text())
+    assert res["reference"] == "OpenFOAM fine"
+    q = res["quantities"]
+    label = next(iter(q["cd_mean"]["sph"]))
+
+    def err(name):
+        return q[name]["sph"][label]["rel_error_vs_openfoam"]
+
+    assert err("cd_mean") == pytest.approx(0.05, abs=1e-9)
+    assert err("strouhal") == pytest.approx(-0.05, abs=1e-9)
+    assert err("cl_amplitude") == pytest.approx(0.10, abs=1e-9)
+    assert err("nu_mean") == pytest.approx(-0.02, abs=1e-9)
+    # the reference's own mesh change, medium -> fine
+    assert q["cd_mean"]["reference_mesh_change"] == pytest.approx(1.48 / 1.49 - 1)
+    # literature: St 0.171 lies above 0.164-0.167
+    assert q["strouhal"]["sph"][label]["rel_error_vs_literature"] == pytest.approx(0.171 / 0.167 - 1)
+    # Nu(theta): same shape f, scaled by 0.98 -> rms distance 0.02 rms(f), relative to mean(f):
+    # f = 1 + 0.55 cos + 0.25 cos 2 on [0, 180]: mean 1, mean square 1 + 0.55^2/2 + 0.25^2/2
+    d = res["nu_local"][label]
+    assert d["rel_rms"] == pytest.approx(0.02 * np.sqrt(1 + 0.55 ** 2 / 2 + 0.25 ** 2 / 2), rel=2e-3)
+    assert d["mean"] < 0
+    md = (out / "comparison.md").read_text()
+    assert "+5.0%" in md and "-5.0%" in md and "OpenFOAM fine" in md
+    assert "recirculation" not in md.lower() or "L/D" not in md
+
+
+def test_compare_fills_missing_metrics_from_the_series(tmp_path):
+    ref_root = tmp_path / "ref"
+    synthetic.write_reference_cylinder(str(ref_root / "re100" / "fine"), cd=1.45, st=0.17,
+                                       cl_amp=0.34, nu=5.2)
+    sph = tmp_path / "sph"
+    synthetic.write_sph_cylinder_run(str(sph), cd=1.45, st=0.17, cl_amp=0.34, nu=5.2,
+                                     write_metrics=False, t_end=80.0)
+    out = tmp_path / "out"
+    compare_cylinder.main([str(sph), "--ref", str(ref_root), "--out", str(out), "--no-plots"])
+    res = json.loads((out / "comparison.json").read_text())
+    for name, tol in (("cd_mean", 2e-3), ("strouhal", 5e-3), ("cl_amplitude", 5e-3),
+                      ("nu_mean", 2e-3)):
+        e = next(iter(res["quantities"][name]["sph"].values()))
+        assert e["computed_from_series"], name
+        assert abs(e["rel_error_vs_openfoam"]) < tol, (name, e)
+
+
+def test_compare_steady_case_with_recirculation_length(tmp_path):
+    ref_root = tmp_path / "ref"
+    synthetic.write_reference_cylinder(str(ref_root / "re40" / "fine"), cd=1.77, nu=3.4,
+                                       recirculation_length=2.0, steady=True)
+    sph = tmp_path / "sph"
+    synthetic.write_sph_cylinder_run(str(sph), cd=1.80, cl_amp=0.0, nu=3.3, st=0.0)
+    with open(sph / "summary.json") as fh:
+        s = json.load(fh)
+    s["metrics"].update(strouhal=None, cl_amplitude=0.0, recirculation_length=2.1)
+    with open(sph / "summary.json", "w") as fh:
+        json.dump(s, fh)
+    out = tmp_path / "out"
+    compare_cylinder.main([str(sph), "--ref", str(ref_root), "--re", "40", "--out", str(out)])
+    res = json.loads((out / "comparison.json").read_text())
+    e = next(iter(res["quantities"]["recirculation_length"]["sph"].values()))
+    assert e["rel_error_vs_openfoam"] == pytest.approx(0.05)
+    assert (out / "cd_cl.png").exists()
+
+
+@pytest.mark.skipif(not any(os.path.exists(os.path.join(COMMITTED_REF, "re100", m, "metrics.json"))
+                            for m in ("coarse", "medium", "fine")),
+                    reason="no committed OpenFOAM reference for Re = 100 yet")
+def test_compare_against_the_committed_reference(tmp_path):
+    sph = tmp_path / "sph"
+    synthetic.write_sph_cylinder_run(str(sph), t_end=60.0)
+    out = tmp_path / "out"
+    assert compare_cylinder.main([str(sph), "--re", "100", "--out", str(out)]) == 0
+    res = json.loads((out / "comparison.json").read_text())
+    assert res["reference"].startswith("OpenFOAM ")
+    e = next(iter(res["quantities"]["cd_mean"]["sph"].values()))
+    assert np.isfinite(e["rel_error_vs_openfoam"])
