@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Heated cylinder in a channel (SPEC 2.1), OpenFOAM reference.
 #   run_case.sh --mesh coarse|medium|fine [--re 20|40|100] [--t-end T] [--resume]
-#               [--map-from WORKDIR] [--extract-only] [--no-vtk]
+#               [--map-from WORKDIR] [--max-co C] [--extract-only] [--no-vtk]
 # --map-from: start from the latest fields of another run of the same Re (mapFields), without
 #             the start-up kick (used for the fine meshes, to skip the start-up transient).
 # Normally called through openfoam_ref/run.sh, which sets up the environment.
@@ -13,7 +13,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 OF_WORK_ROOT="${OF_WORK_ROOT:-$here/../work}"
 OF_RESULTS_ROOT="${OF_RESULTS_ROOT:-$here/../results}"
 
-MESH=""; RE=100; TEND=""; RESUME=0; EXTRACT_ONLY=0; VTK=1; MAPFROM="" 
+MESH=""; RE=100; TEND=""; RESUME=0; EXTRACT_ONLY=0; VTK=1; MAPFROM=""; COSET="" 
 while [ $# -gt 0 ]; do
     case "$1" in
         --mesh) MESH="$2"; shift 2 ;;
@@ -23,6 +23,7 @@ while [ $# -gt 0 ]; do
         --extract-only) EXTRACT_ONLY=1; shift ;;
         --no-vtk) VTK=0; shift ;;
         --map-from) MAPFROM="$(cd "$2" && pwd)"; shift 2 ;;
+        --max-co) COSET="$2"; shift 2 ;;
         -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
         *) echo "run_case.sh: unknown argument '$1'" >&2; exit 2 ;;
     esac
@@ -42,7 +43,7 @@ STEADY=0; MAXCO=0.5; NOUTER=1
 case "$RE" in
     20)  DEF_TEND=8000; KICK=0; STEADY=1 ;;
     40)  DEF_TEND=8000; KICK=0; STEADY=1 ;;
-    100) DEF_TEND=150; MAXCO=0.5; NOUTER=1; KICK=1 ;;
+    100) DEF_TEND=110; MAXCO=0.5; NOUTER=1; KICK=1 ;;
     *)   echo "run_case.sh: --re must be 20, 40 or 100" >&2; exit 2 ;;
 esac
 if [ "${PIMPLE_STEADY:-0}" = 1 ] && [ "$STEADY" = 1 ]; then STEADY=0; DEF_TEND=80; MAXCO=0.5; NOUTER=1; fi
@@ -64,6 +65,10 @@ work="$OF_WORK_ROOT/heated_cylinder-re$RE-$MESH"
 results="$OF_RESULTS_ROOT/heated_cylinder/re$RE/$MESH"
 if [ "${PIMPLE_STEADY:-0}" = 1 ] && [ "$RE" != 100 ]; then
     work="$work-pimple"; results="${results}_pimpleFoam"
+fi
+if [ -n "$COSET" ]; then
+    # time-step sensitivity: another Courant number, kept apart from the standard runs
+    MAXCO="$COSET"; work="$work-co$COSET"; results="${results}_co$COSET"
 fi
 
 step() { echo "[$(date -u +%H:%M:%S)] heated_cylinder re$RE $MESH: $*"; }
