@@ -183,7 +183,7 @@ def markdown(result, sph, refs):
                  "range (0 inside it).")
     lines.append("")
     head = ["quantity"] + [s["label"] for s in sph] + [r["label"] for r in refs] + \
-        ["OpenFOAM mesh change", "literature"]
+        ["OpenFOAM change, last refinement", "literature"]
     lines.append("| " + " | ".join(head) + " |")
     lines.append("|" + "---|" * len(head))
     for q, e in result["quantities"].items():
@@ -216,7 +216,8 @@ def markdown(result, sph, refs):
         lines.append("| SPH run | rms difference | relative rms | max difference | mean bias |")
         lines.append("|---|---|---|---|---|")
         for label, d in result["nu_local"].items():
-            lines.append(f"| {label} | {_fmt(d['rms'])} | {_pct(d['rel_rms'])} | "
+            rel = f"{100 * d['rel_rms']:.1f}%" if common.finite(d["rel_rms"]) else "–"
+            lines.append(f"| {label} | {_fmt(d['rms'])} | {rel} | "
                          f"{_fmt(d['max'])} | {_fmt(d['mean'])} |")
         lines.append("")
     for q, e in result["quantities"].items():
@@ -268,6 +269,20 @@ def plot(result, sph, refs, out):
     if "cd_mean" in lit:
         ax[0].axhspan(lit["cd_mean"][0], lit["cd_mean"][1], color="0.85",
                       label="literature (unbounded)")
+    # the start-up transient (impulsive start, kick) would dominate the Cd axis: limit it to
+    # the range of the later part of the signals
+    late = []
+    for line in ax[0].lines:
+        x, y = np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)
+        if len(x) > 2:
+            late.append(y[x >= x[0] + 0.2 * (x[-1] - x[0])])
+    if late:
+        ys = np.concatenate(late)
+        lo, hi = float(np.min(ys)), float(np.max(ys))
+        if "cd_mean" in lit:
+            lo, hi = min(lo, lit["cd_mean"][0]), max(hi, lit["cd_mean"][1])
+        pad = 0.15 * max(hi - lo, 0.02)
+        ax[0].set_ylim(lo - pad, hi + pad)
     ax[0].set_ylabel("Cd")
     ax[1].set_ylabel("Cl")
     ax[1].set_xlabel("t U/D")
