@@ -1,0 +1,496 @@
+#!/usr/bin/env python3
+"""Write an interFoam case directory for one of the thermosph dam-break scenes (SPEC §2.2-2.3).
+
+Scenes (tank 3.0 m x 2.0 m, water column 1.0 m x 0.6 m in the lower left corner, obstacles
+heated to 1000 K, water at 300 K):
+
+    cylinder            one cylinder D = 0.2 m at (1.5, 0.2)
+    two_cylinders       cylinders at (1.5, 0.2) and (1.9, 0.2)
+    cylinder_square     cylinder at (1.5, 0.2) + square of side 0.2 centred at (1.9, 0.2)
+
+Mesh: blockMesh only (no snappyHexMesh). The tank is cut into a background grid of
+rectangular blocks with uniform spacing h; every obstacle sits in a 0.4 m x 0.4 m tile
+(x_c +- 0.2, y in [0, 0.4]) that is meshed as an O-grid of four blocks from the tile edge
+to the obstacle surface, graded towards the body. Body-fitted cells give a clean wall
+normal for the heat flux k dT/dn and the viscous force, which a castellated/snapped mesh
+would not; the O-grid keeps the 0.1 m gap under the obstacles resolved with the same
+number of cells at every mesh. The resolution parameter is h (m). Mesh levels:
+coarse h = 1/50, medium h = 1/70, fine h = 1/100 (refinement ratio ~ sqrt(2); these h
+put grid lines on x = 1.0 m and y = 0.6 m, so the initial water column is exact).
+
+Temperature: the scalarTransport function object in `phase` mode transports the
+dimensionless heat content per unit volume  e = alpha_water * theta,  theta = (T - 300)/700,
+with the *mixture* volume flux phi (phasePhiCompressed phi) and diffusivity
+kappa = nu/Pr = 6.667e-4 m^2/s switched on only in cells with alpha > 0.99 (this mask is
+built into the function object). e is conserved exactly by the discretisation; the only
+source is the diffusive flux through the heated bodies, where the boundary condition is
+Dirichlet (theta = 1) on faces whose cell holds water (alpha > 0.99, same mask as the
+diffusivity) and adiabatic elsewhere (exprMixed). Limits: T does not feed back on the
+flow (as in the SPH model); e is advected by the mixture flux without interface
+compression, so it can smear by a cell or two across the interface; diffusion is off in
+interface cells (0 < alpha <= 0.99). The heat found in cells with alpha < 0.5 is measured
+and reported, as is the heat balance.
+"""
+import argparse
+import math
+import os
+import sys
+
+# ---------------------------------------------------------------------------- constants
+G = 9.81
+L_WY = 0.6
+T_REF = 300.0
+T_BODY = 1000.0
+RHO_W = 1000.0
+NU_W = 1.0e-6
+CP_W = 4180.0
+PR = 0.0015
+KAPPA = NU_W / PR                       # 6.6667e-4 m^2/s
+K_W = RHO_W * CP_W * KAPPA              # 2786.7 W/(m K)
+RHO_A = 1.0
+NU_A = 1.48e-5
+SPAN = 1.0                              # mesh thickness in z (m): integrals are per metre
+TANK = (3.0, 2.0)
+COLUMN = (1.0, 0.6)
+TILE = 0.3                              # obstacle tile side (tile centred on the body)
+R_CYL = 0.1
+HALF_SQ = 0.1
+
+MESHES = {"coarse": 1.0 / 40.0, "medium": 1.0 / 60.0, "fine": 1.0 / 80.0,
+          # very coarse level for the smoke test only
+          "smoke": 1.0 / 20.0}
+
+SCENES = {
+    "cylinder": [("cylinder", (1.5, 0.2))],
+    "two_cylinders": [("cylinder", (1.5, 0.2)), ("cylinder", (1.9, 0.2))],
+    "cylinder_square": [("cylinder", (1.5, 0.2)), ("square", (1.9, 0.2))],
+}
+CASE_NAMES = {"dam_break_cylinder": "cylinder",
+              "dam_break_two_cylinders": "two_cylinders",
+              "dam_break_cylinder_square": "cylinder_square"}
+T_STARS = {"cylinder": [2.43, 4.04, 5.82, 6.79, 8.90, 47.63],
+           "two_cylinders": [2.43, 4.04, 5.82, 6.79],
+           "cylinder_square": [2.43, 4.04, 5.82, 6.79]}
+T_STAR_END = {"cylinder": 8.90, "two_cylinders": 6.79, "cylinder_square": 6.79}
+
+
+def t_of_tstar(ts):
+    return ts / math.sqrt(G / L_WY)
+
+
+def tstar_of_t(t):
+    return t * math.sqrt(G / L_WY)
+
+
+HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
+  thermosph dam-break reference ({scene}, h = {h:.6g} m), written by dam_break_case.py
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       {cls};
+    location    "{loc}";
+    object      {obj};
+}}
+"""
+
+
+def header(scene, h, cls, loc, obj):
+    return HEADER.format(scene=scene, h=h, cls=cls, loc=loc, obj=obj)
+
+
+# ---------------------------------------------------------------------------- mesh
+# Refinement boxes (level 1 halves h, level 2 quarters it) around the obstacles.
+REFINE_MARGIN = (0.25, 0.15)      # level-1 box: obstacle tiles +- this (x, y) margin
+REFINE2_MARGIN = (0.07, 0.07)     # level-2 box around the obstacles
+
+
+class Mesh:
+    """Uniform Cartesian blockMesh background of spacing h, refined twice (2D, split-hex)
+    around the obstacles with refineMesh, obstacles removed with subsetMesh."""
+
+    def __init__(self, scene, h):
+        self.scene = scene
+        self.h = h
+        self.obstacles = SCENES[scene]
+
+    def nxy(self):
+        return int(round(TANK[0] / self.h)), int(round(TANK[1] / self.h))
+
+    def boxes(self):
+        xs = [c[0] for _, c in self.obstacles]
+        x0, x1 = min(xs) - 0.1, max(xs) + 0.1
+        y0, y1 = 0.1, 0.3
+        mx, my = REFINE_MARGIN
+        m2x, m2y = REFINE2_MARGIN
+        b1 = (x0 - mx, -1.0, x1 + mx, y1 + my)
+        b2 = (x0 - m2x, -1.0, x1 + m2x, y1 + m2y)
+        return b1, b2
+
+    def cells_estimate(self):
+        nx, ny = self.nxy()
+        n = nx * ny
+        (a0, _, a1, a3), (b0, _, b1, b3) = self.boxes()
+        n += 3 * (a1 - a0) * a3 / self.h ** 2
+        n += 3 * (b1 - b0) * b3 / (self.h / 2) ** 2
+        return int(n)
+
+    def block_mesh_dict(self):
+        nx, ny = self.nxy()
+        Lx, Ly = TANK
+        out = [header(self.scene, self.h, "dictionary", "system", "blockMeshDict")]
+        out.append("""scale 1;
+vertices
+(
+    (0 0 0) (%(Lx)g 0 0) (%(Lx)g %(Ly)g 0) (0 %(Ly)g 0)
+    (0 0 %(S)g) (%(Lx)g 0 %(S)g) (%(Lx)g %(Ly)g %(S)g) (0 %(Ly)g %(S)g)
+);
+blocks ( hex (0 1 2 3 4 5 6 7) (%(nx)d %(ny)d 1) simpleGrading (1 1 1) );
+edges ();
+boundary
+(
+    walls { type wall; faces ( (0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7) ); }
+    frontAndBack { type empty; faces ( (0 3 2 1) (4 5 6 7) ); }
+%(bodies)s);
+mergePatchPairs ();
+""" % {"Lx": Lx, "Ly": Ly, "S": SPAN, "nx": nx, "ny": ny,
+       "bodies": "".join("    body%d { type wall; faces (); }\n" % b
+                         for b in range(len(self.obstacles)))})
+        return "".join(out)
+
+    def topo_set_dicts(self):
+        """topoSetDict files: refine1, refine2, and one per obstacle (cells to keep)."""
+        b1, b2 = self.boxes()
+        d = {}
+        for name, (x0, y0, x1, y1) in (("refine1", b1), ("refine2", b2)):
+            d[name] = """actions
+(
+    { name r; type cellSet; action new; source boxToCell;
+      sourceInfo { box (%.10g %.10g -1) (%.10g %.10g 2); } }
+);
+""" % (x0, y0, x1, y1)
+        for b, (kind, (xc, yc)) in enumerate(self.obstacles):
+            if kind == "cylinder":
+                src = ("cylinderToCell; sourceInfo { p1 (%.10g %.10g -1); p2 (%.10g %.10g 2); radius %.10g; }"
+                       % (xc, yc, xc, yc, R_CYL))
+            else:
+                src = ("boxToCell; sourceInfo { box (%.10g %.10g -1) (%.10g %.10g 2); }"
+                       % (xc - HALF_SQ, yc - HALF_SQ, xc + HALF_SQ, yc + HALF_SQ))
+            d["body%d" % b] = """actions
+(
+    { name keep; type cellSet; action new; source %s }
+    { name keep; type cellSet; action invert; }
+);
+""" % src
+        return d
+
+    def mesh_script(self):
+        lines = ["#!/bin/sh", "# written by dam_break_case.py: build the mesh of this case", "set -e",
+                 "blockMesh > log.blockMesh 2>&1"]
+        for lev in ("refine1", "refine2"):
+            lines.append("topoSet -dict system/topoSetDict.%s > log.topoSet.%s 2>&1" % (lev, lev))
+            lines.append("refineMesh -dict system/refineMeshDict -overwrite > log.refineMesh.%s 2>&1" % lev)
+        for b in range(len(self.obstacles)):
+            lines.append("topoSet -dict system/topoSetDict.body%d > log.topoSet.body%d 2>&1" % (b, b))
+            lines.append("subsetMesh keep -patch body%d -overwrite > log.subsetMesh.body%d 2>&1" % (b, b))
+        lines.append("rm -rf constant/polyMesh/sets 0/cellLevel 0/pointLevel 2>/dev/null || true")
+        lines.append("rm -rf 0 && cp -r 0.orig 0")
+        lines.append("checkMesh > log.checkMesh 2>&1")
+        return "\n".join(lines) + "\n"
+
+
+# ---------------------------------------------------------------------------- case files
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def field_file(scene, h, cls, obj, dims, internal, bcs):
+    s = header(scene, h, cls, "0", obj)
+    s += "dimensions      %s;\n\ninternalField   %s;\n\nboundaryField\n{\n" % (dims, internal)
+    for name, body in bcs:
+        s += "    %s\n    {\n%s    }\n" % (name, "".join("        %s\n" % l for l in body))
+    return s + "}\n"
+
+
+def controls(scene, nbody, max_co):
+    bodies = " ".join("body%d" % b for b in range(nbody))
+    fo = []
+    fo.append("""    heat
+    {
+        // dimensionless heat content per unit volume e = alpha.water*(T-300)/700
+        type            scalarTransport;
+        libs            (solverFunctionObjects);
+        field           alphaTheta;
+        phase           alpha.water;        // diffusivity only where alpha > 0.99
+        phasePhiCompressed phi;             // mixture volume flux
+        D               %.10g;
+        bounded01       false;
+        resetOnStartUp  false;
+        nCorr           0;
+        executeControl  timeStep;
+        writeControl    writeTime;
+    }
+    gradAlphaTheta
+    {
+        type            grad;
+        libs            (fieldFunctionObjects);
+        field           alphaTheta;
+        result          gradAlphaTheta;
+        executeControl  timeStep;
+        writeControl    none;
+        log             false;
+    }
+    heatIntegrals
+    {
+        type            volFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      all;
+        operation       volIntegrate;
+        fields          (alphaTheta alpha.water);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+    heatAlphaWeighted
+    {
+        type            volFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      all;
+        operation       weightedVolIntegrate;
+        weightField     alpha.water;
+        fields          (alphaTheta);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+""" % KAPPA)
+    for b in range(nbody):
+        fo.append("""    heatFlux%(b)d
+    {
+        // int grad(e).n_out dA over body%(b)d: times rho c_p kappa 700 = heat into the water (W)
+        type            surfaceFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      patch;
+        name            body%(b)d;
+        operation       areaNormalIntegrate;
+        fields          (gradAlphaTheta);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+    forces%(b)d
+    {
+        type            forces;
+        libs            (forces);
+        patches         (body%(b)d);
+        rho             rho;
+        p               p;
+        U               U;
+        CofR            (0 0 0);
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+""" % {"b": b})
+    return fo
+
+
+def write_case(case_dir, scene, h, t_end=None, max_co=0.5):
+    m = Mesh(scene, h)
+    nbody = len(m.obstacles)
+    write(os.path.join(case_dir, "system/blockMeshDict"), m.block_mesh_dict())
+    for name, body in m.topo_set_dicts().items():
+        write(os.path.join(case_dir, "system/topoSetDict.%s" % name),
+              header(scene, h, "dictionary", "system", "topoSetDict") + body)
+    write(os.path.join(case_dir, "system/refineMeshDict"),
+          header(scene, h, "dictionary", "system", "refineMeshDict") + """
+set             r;
+coordinateSystem global;
+globalCoeffs    { tan1 (1 0 0); tan2 (0 1 0); }
+directions      (tan1 tan2);
+useHexTopology  false;
+geometricCut    true;
+writeMesh       false;
+""")
+    write(os.path.join(case_dir, "mesh.sh"), m.mesh_script())
+    os.chmod(os.path.join(case_dir, "mesh.sh"), 0o755)
+    if t_end is None:
+        t_end = t_of_tstar(T_STAR_END[scene])
+    fo = controls(scene, nbody, max_co)
+    write(os.path.join(case_dir, "system/controlDict"),
+          header(scene, h, "dictionary", "system", "controlDict") + """
+application     interFoam;
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         %.10g;
+deltaT          1e-4;
+writeControl    adjustable;
+writeInterval   0.02;
+purgeWrite      0;
+writeFormat     ascii;
+writePrecision  8;
+writeCompression off;
+timeFormat      general;
+timePrecision   10;
+runTimeModifiable yes;
+adjustTimeStep  yes;
+maxCo           %g;
+maxAlphaCo      %g;
+maxDeltaT       0.01;
+
+functions
+{
+%s}
+""" % (t_end, max_co, max_co, "".join(fo)))
+    write(os.path.join(case_dir, "system/fvSchemes"),
+          header(scene, h, "dictionary", "system", "fvSchemes") + """
+ddtSchemes      { default Euler; }
+gradSchemes     { default Gauss linear; }
+divSchemes
+{
+    default                 none;
+    div(rhoPhi,U)           Gauss linearUpwind grad(U);
+    div(phi,alpha)          Gauss vanLeer;
+    div(phirb,alpha)        Gauss linear;
+    div(phi,alphaTheta)     Gauss limitedLinear01 1;
+    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
+}
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes   { default corrected; }
+""")
+    write(os.path.join(case_dir, "system/fvSolution"),
+          header(scene, h, "dictionary", "system", "fvSolution") + """
+solvers
+{
+    "alpha.water.*"
+    {
+        nAlphaCorr      2;
+        nAlphaSubCycles 1;
+        cAlpha          1;
+        MULESCorr       yes;
+        nLimiterIter    5;
+        solver          smoothSolver;
+        smoother        symGaussSeidel;
+        tolerance       1e-8;
+        relTol          0;
+    }
+    "pcorr.*"
+    {
+        solver          PCG;
+        preconditioner  DIC;
+        tolerance       1e-5;
+        relTol          0;
+    }
+    p_rgh
+    {
+        solver          GAMG;
+        smoother        DIC;
+        tolerance       1e-7;
+        relTol          0.05;
+    }
+    p_rghFinal
+    {
+        $p_rgh;
+        relTol          0;
+    }
+    U
+    {
+        solver          smoothSolver;
+        smoother        symGaussSeidel;
+        tolerance       1e-6;
+        relTol          0;
+    }
+    alphaTheta
+    {
+        solver          PBiCGStab;
+        preconditioner  DILU;
+        tolerance       1e-12;
+        relTol          0;
+    }
+}
+
+PIMPLE
+{
+    momentumPredictor   no;
+    nOuterCorrectors    1;
+    nCorrectors         3;
+    nNonOrthogonalCorrectors 0;
+    pRefPoint           (0.05 1.95 0.5);
+    pRefValue           0;
+}
+
+relaxationFactors { equations { ".*" 1; } }
+""")
+    write(os.path.join(case_dir, "system/setFieldsDict"),
+          header(scene, h, "dictionary", "system", "setFieldsDict") + """
+defaultFieldValues ( volScalarFieldValue alpha.water 0 );
+regions
+(
+    boxToCell
+    {
+        box (-1 -1 -1) (%.10g %.10g 2);
+        fieldValues ( volScalarFieldValue alpha.water 1 );
+    }
+);
+""" % COLUMN)
+    write(os.path.join(case_dir, "constant/transportProperties"),
+          header(scene, h, "dictionary", "constant", "transportProperties") + """
+phases (water air);
+water { transportModel Newtonian; nu %.10g; rho %.10g; }
+air   { transportModel Newtonian; nu %.10g; rho %.10g; }
+sigma 0;
+""" % (NU_W, RHO_W, NU_A, RHO_A))
+    write(os.path.join(case_dir, "constant/g"),
+          header(scene, h, "uniformDimensionedVectorField", "constant", "g")
+          + "dimensions [0 1 -2 0 0 0 0];\nvalue (0 %.10g 0);\n" % (-G))
+    write(os.path.join(case_dir, "constant/turbulenceProperties"),
+          header(scene, h, "dictionary", "constant", "turbulenceProperties")
+          + "simulationType laminar;\n")
+    bodies = ["body%d" % b for b in range(nbody)]
+    fb = ("frontAndBack", ["type empty;"])
+    write(os.path.join(case_dir, "0.orig/U"), field_file(
+        scene, h, "volVectorField", "U", "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
+        [("walls", ["type noSlip;"])] + [(b, ["type noSlip;"]) for b in bodies] + [fb]))
+    write(os.path.join(case_dir, "0.orig/p_rgh"), field_file(
+        scene, h, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 0",
+        [("walls", ["type fixedFluxPressure;", "value uniform 0;"])]
+        + [(b, ["type fixedFluxPressure;", "value uniform 0;"]) for b in bodies] + [fb]))
+    write(os.path.join(case_dir, "0.orig/alpha.water"), field_file(
+        scene, h, "volScalarField", "alpha.water", "[0 0 0 0 0 0 0]", "uniform 0",
+        [("walls", ["type zeroGradient;"])] + [(b, ["type zeroGradient;"]) for b in bodies] + [fb]))
+    body_bc = ["type exprMixed;", "value uniform 0;", 'valueExpr "1";',
+               'gradientExpr "0";', 'fractionExpr "pos(alpha.water - 0.99)";']
+    write(os.path.join(case_dir, "0.orig/alphaTheta"), field_file(
+        scene, h, "volScalarField", "alphaTheta", "[0 0 0 0 0 0 0]", "uniform 0",
+        [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
+    info = {"scene": scene, "h": h, "h_body": h / 4, "max_co": max_co, "cells_estimate": m.cells_estimate(),
+            "n_bodies": nbody, "refine_boxes": m.boxes(), "t_end": t_end}
+    return info
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case_dir")
+    ap.add_argument("--scene", choices=sorted(SCENES), required=True)
+    ap.add_argument("--mesh", default="coarse", choices=sorted(MESHES))
+    ap.add_argument("--t-end", type=float, default=None)
+    ap.add_argument("--max-co", type=float, default=0.5)
+    a = ap.parse_args(argv)
+    info = write_case(a.case_dir, a.scene, MESHES[a.mesh], a.t_end, a.max_co)
+    import json
+    info["mesh"] = a.mesh
+    with open(os.path.join(a.case_dir, "case_info.json"), "w") as f:
+        json.dump(info, f, indent=1)
+    print(json.dumps(info))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

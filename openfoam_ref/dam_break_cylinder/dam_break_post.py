@@ -1,0 +1,398 @@
+#!/usr/bin/env python3
+"""Extract the observables of a dam-break interFoam case (standard library only).
+
+    dam_break_post.py WORK_DIR RESULTS_DIR --case dam_break_cylinder --mesh coarse
+
+Inputs (in WORK_DIR): the function-object output in postProcessing/ (every time step:
+forces on each body, int grad(e).n dA over each body, int e dV, int alpha dV), the field
+directories (alpha.water, alphaTheta, written about every 0.02 s and exactly at the paper's t*),
+cell centres and volumes (0/C, 0/V), the mesh (owner, neighbour) and log.interFoam.
+
+Definitions (SPEC §5 column names; per metre of span):
+  e = alpha.water * theta, theta = (T - 300)/700 (the transported field alphaTheta)
+  heat_content(t) = rho c_p 700 int e dA                   (J/m)   = int rho c_p (T-300) alpha dA
+  q_b(t)          = rho c_p kappa 700 int_body b grad(e).n dA (W/m), n out of the fluid; the
+                    boundary condition makes this the flux through faces whose cell holds water
+  t_mean          = 300 + 700 int e dA / int alpha dA       (K, water)
+  t_max           = max over cells with alpha >= 0.5 of 300 + 700 e/alpha
+  heat_air        = rho c_p 700 int_{alpha < 0.5} e dA       (heat found in air cells)
+  front_x         = surge front: the largest x_c + (alpha_c - 0.5) dx_c over cells with
+                    alpha_c >= 0.5 and centre y_c <= FRONT_BAND (0.05 m, half the gap under the
+                    obstacles), dx_c the cell width; the SPH twin is max x over fluid particles
+                    with y <= FRONT_BAND, plus dx/2.
+  free surface    = alpha = 0.5 points, linearly interpolated on every face between two cells
+                    whose alpha lie on either side of 0.5 (an unordered point cloud).
+Heat balance: heat_content(t_end) - heat_content(0) against int_0^t_end sum_b q_b dt
+(trapezoidal rule over the time steps; the rectangle rule of the implicit step is also given).
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import dam_break_case as dbc  # noqa: E402
+
+FRONT_BAND = 0.05
+DT_SCALE = dbc.T_BODY - dbc.T_REF                       # 700 K
+HEAT_SCALE = dbc.RHO_W * dbc.CP_W * DT_SCALE / dbc.SPAN   # J/m per unit int e dV
+FLUX_SCALE = dbc.RHO_W * dbc.CP_W * dbc.KAPPA * DT_SCALE / dbc.SPAN
+
+
+# ---------------------------------------------------------------------------- readers
+def _strip_header(text):
+    i = text.find("FoamFile")
+    if i >= 0:
+        j = text.find("}", i)
+        text = text[j + 1:]
+    text = re.sub(r"//[^\n]*", "", text)
+    return re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+
+
+def read_label_list(path):
+    text = _strip_header(open(path).read())
+    m = re.search(r"(\d+)\s*\(", text)
+    n = int(m.group(1))
+    vals = text[m.end():].split(None, n)[:n]
+    vals[-1] = vals[-1].split(")")[0]
+    return [int(v) for v in vals]
+
+
+def read_field(path, n_cells=None):
+    """internalField of a volScalarField (list of floats) or volVectorField (list of tuples)."""
+    text = open(path).read()
+    i = text.find("internalField")
+    rest = text[i + len("internalField"):]
+    m = re.match(r"\s*uniform\s+([^;]+);", rest)
+    if m:
+        v = m.group(1).strip()
+        if v.startswith("("):
+            val = tuple(float(x) for x in v.strip("()").split())
+        else:
+            val = float(v)
+        return [val] * (n_cells or 0)
+    m = re.match(r"\s*nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", rest)
+    kind, n = m.group(1), int(m.group(2))
+    body = rest[m.end():]
+    if kind == "scalar":
+        vals = body.split(None, n)[:n]
+        vals[-1] = vals[-1].split(")")[0]
+        return [float(v) for v in vals]
+    vecs = re.findall(r"\(([^()]*)\)", body[: body.find("\n)")] if "\n)" in body else body)[:n]
+    return [tuple(float(x) for x in v.split()) for v in vecs]
+
+
+def read_fo_dat(case_dir, fo_name):
+    """Rows (t, [values...]) of a function object's .dat files, restarts merged: data of a later
+    start directory replace the earlier rows from its start time on."""
+    starts = []
+    for d in glob.glob(os.path.join(case_dir, "postProcessing", fo_name, "*")):
+        try:
+            starts.append((float(os.path.basename(d)), d))
+        except ValueError:
+            pass
+    rows = []
+    for t0, d in sorted(starts):
+        files = sorted(glob.glob(os.path.join(d, "*.dat")))
+        files = [f for f in files if not f.endswith("moment.dat")]
+        if not files:
+            continue
+        new = []
+        for line in open(files[0]):
+            if line.startswith("#") or not line.strip():
+                continue
+            nums = [float(x) for x in re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?",
+                                                  line.replace("(", " ").replace(")", " "))]
+            new.append((nums[0], nums[1:]))
+        rows = [r for r in rows if r[0] < t0 - 1e-12] + new
+    return rows
+
+
+def execution_times(case_dir):
+    """Sum over the interFoam runs in log.interFoam of the last ExecutionTime/ClockTime."""
+    exe = clock = 0.0
+    last = None
+    steps = 0
+    path = os.path.join(case_dir, "log.interFoam")
+    if not os.path.isfile(path):
+        return None, None, 0
+    for line in open(path):
+        if line.startswith("Exec   :"):
+            if last:
+                exe += last[0]
+                clock += last[1]
+            last = None
+        elif line.startswith("ExecutionTime"):
+            m = re.findall(r"[\d.]+", line)
+            last = (float(m[0]), float(m[1]))
+        elif line.startswith("Time = "):
+            steps += 1
+    if last:
+        exe += last[0]
+        clock += last[1]
+    return exe, clock, steps
+
+
+# ---------------------------------------------------------------------------- geometry
+class CaseMesh:
+    def __init__(self, case_dir):
+        self.case_dir = case_dir
+        self.C = [c[:2] for c in read_field(os.path.join(case_dir, "0/C"))]
+        self.n = len(self.C)
+        self.V = read_field(os.path.join(case_dir, "0/V"), self.n)
+        self.dx = [math.sqrt(v / dbc.SPAN) for v in self.V]
+        pm = os.path.join(case_dir, "constant/polyMesh")
+        self.owner = read_label_list(os.path.join(pm, "owner"))
+        self.neigh = read_label_list(os.path.join(pm, "neighbour"))
+        self.band = [i for i, c in enumerate(self.C) if c[1] <= FRONT_BAND]
+
+
+def front_x(mesh, alpha):
+    best = 0.0
+    for i in mesh.band:
+        a = alpha[i]
+        if a >= 0.5:
+            x = mesh.C[i][0] + (min(a, 1.0) - 0.5) * mesh.dx[i]
+            if x > best:
+                best = x
+    return min(best, dbc.TANK[0])
+
+
+def surface_points(mesh, alpha, level=0.5):
+    pts = []
+    C = mesh.C
+    for f, (o, nb) in enumerate(zip(mesh.owner, mesh.neigh)):
+        ao, an = alpha[o] - level, alpha[nb] - level
+        if ao * an < 0.0:
+            s = ao / (ao - an)
+            pts.append((C[o][0] + s * (C[nb][0] - C[o][0]), C[o][1] + s * (C[nb][1] - C[o][1])))
+    return pts
+
+
+def field_stats(mesh, alpha, e):
+    water = heat = air_heat = 0.0
+    tmax = dbc.T_REF
+    for i in range(mesh.n):
+        a, v, ei = alpha[i], mesh.V[i], e[i]
+        water += a * v
+        heat += ei * v
+        if a < 0.5:
+            air_heat += ei * v
+        elif ei > 0.0:
+            tmax = max(tmax, dbc.T_REF + DT_SCALE * ei / a)
+    return {"water_area": water / dbc.SPAN, "heat_fields": heat * HEAT_SCALE,
+            "heat_air": air_heat * HEAT_SCALE, "t_max": tmax}
+
+
+# ---------------------------------------------------------------------------- extraction
+def time_dirs(case_dir):
+    out = []
+    for d in os.listdir(case_dir):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(case_dir, d, "alpha.water")):
+            out.append((t, d))
+    return sorted(out)
+
+
+def snapshot_dirs(case_dir, scene):
+    """(t*, t, dirname) of the field directories at the paper's t* values present."""
+    td = time_dirs(case_dir)
+    out = []
+    for ts in dbc.T_STARS[scene]:
+        t = dbc.t_of_tstar(ts)
+        for tt, d in td:
+            if abs(tt - t) < 1e-6:
+                out.append((ts, tt, d))
+    return out
+
+
+def interp_rows(rows, t):
+    """Linear interpolation of per-step rows [(t, vals)] at time t (rows sorted by t)."""
+    lo, hi = 0, len(rows) - 1
+    if t <= rows[0][0]:
+        return rows[0][1]
+    if t >= rows[-1][0]:
+        return rows[-1][1]
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if rows[mid][0] <= t:
+            lo = mid
+        else:
+            hi = mid
+    (t0, v0), (t1, v1) = rows[lo], rows[hi]
+    w = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
+    return [a + w * (b - a) for a, b in zip(v0, v1)]
+
+
+def step_series(case_dir, nbody):
+    """Per-time-step observables from the function objects: list of dicts."""
+    heat = read_fo_dat(case_dir, "heatIntegrals")          # int e dV, int alpha dV
+    forces = [read_fo_dat(case_dir, "forces%d" % b) for b in range(nbody)]
+    fluxes = [read_fo_dat(case_dir, "heatFlux%d" % b) for b in range(nbody)]
+    out = []
+    fi = [dict((round(t, 12), v) for t, v in f) for f in forces]
+    qi = [dict((round(t, 12), v) for t, v in q) for q in fluxes]
+    for t, (ie, ia) in heat:
+        key = round(t, 12)
+        row = {"t": t, "t_star": dbc.tstar_of_t(t)}
+        ok = True
+        for b in range(nbody):
+            if key not in fi[b] or key not in qi[b]:
+                ok = False
+                break
+            fv = fi[b][key]
+            row["fx_%d" % b] = fv[0] / dbc.SPAN
+            row["fy_%d" % b] = fv[1] / dbc.SPAN
+            row["q_%d" % b] = qi[b][key][0] * FLUX_SCALE
+        if not ok:
+            continue
+        row["heat_content"] = ie * HEAT_SCALE
+        row["t_mean"] = dbc.T_REF + DT_SCALE * ie / ia if ia > 0 else dbc.T_REF
+        row["water_area"] = ia / dbc.SPAN
+        out.append(row)
+    return out
+
+
+def heat_balance(steps, nbody, t0=0.0):
+    """Gained heat vs time integral of sum q_b (trapezoid and right-rectangle rules)."""
+    trap = rect = 0.0
+    prev_t, prev_q = t0, 0.0
+    for r in steps:
+        q = sum(r["q_%d" % b] for b in range(nbody))
+        dt = r["t"] - prev_t
+        trap += 0.5 * (q + prev_q) * dt
+        rect += q * dt
+        prev_t, prev_q = r["t"], q
+    gained = steps[-1]["heat_content"] - 0.0 if steps else 0.0
+    return gained, trap, rect
+
+
+def write_csv(path, cols, rows, fmt="%.8g"):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for r in rows:
+            w.writerow([(fmt % r[c]) if isinstance(r.get(c), float) else r.get(c, "") for c in cols])
+
+
+def extract(case_dir, res_dir, scene, case, mesh_name):
+    os.makedirs(res_dir, exist_ok=True)
+    nbody = len(dbc.SCENES[scene])
+    info = json.load(open(os.path.join(case_dir, "case_info.json")))
+    m = CaseMesh(case_dir)
+    steps = step_series(case_dir, nbody)
+    if not steps:
+        raise SystemExit("dam_break_post: no function-object output in %s" % case_dir)
+    step_rows = [(r["t"], [r[k] for k in sorted(r)]) for r in steps]
+    keys = sorted(steps[0])
+
+    bcols = (["fx_%d" % b for b in range(nbody)], ["fy_%d" % b for b in range(nbody)],
+             ["q_%d" % b for b in range(nbody)])
+    force_cols = [c for b in range(nbody) for c in ("fx_%d" % b, "fy_%d" % b)]
+    cols = (["t", "t_star", "front_x"] + force_cols + bcols[2]
+            + ["heat_content", "t_mean", "t_max", "heat_air", "water_area"])
+
+    rows = []
+    surfaces = {}
+    snaps = dict((d, ts) for ts, _, d in snapshot_dirs(case_dir, scene))
+    for t, d in time_dirs(case_dir):
+        alpha = read_field(os.path.join(case_dir, d, "alpha.water"), m.n)
+        ef = os.path.join(case_dir, d, "alphaTheta")
+        e = read_field(ef, m.n) if os.path.isfile(ef) else [0.0] * m.n
+        st = field_stats(m, alpha, e)
+        vals = dict(zip(keys, interp_rows(step_rows, t)))
+        row = {"t": t, "t_star": dbc.tstar_of_t(t), "front_x": front_x(m, alpha)}
+        for c in force_cols + bcols[2] + ["heat_content", "t_mean"]:
+            row[c] = vals[c] if t > 0 else 0.0
+        if t == 0:
+            row["t_mean"] = dbc.T_REF
+        row["t_max"] = st["t_max"]
+        row["heat_air"] = st["heat_air"]
+        row["water_area"] = st["water_area"]
+        rows.append(row)
+        if d in snaps:
+            surfaces[snaps[d]] = surface_points(m, alpha)
+    write_csv(os.path.join(res_dir, "series.csv"), cols, rows)
+
+    # per-step series, thinned to at most ~4000 rows (peaks kept: every step where |fx| or q
+    # is a running maximum is kept as well)
+    k = max(1, len(steps) // 4000)
+    keep = set(range(0, len(steps), k)) | {len(steps) - 1}
+    for c in bcols[0] + bcols[2]:
+        i_max = max(range(len(steps)), key=lambda i: abs(steps[i][c]))
+        keep.add(i_max)
+    step_cols = ["t", "t_star"] + force_cols + bcols[2] + ["heat_content", "t_mean", "water_area"]
+    write_csv(os.path.join(res_dir, "series_steps.csv"), step_cols,
+              [steps[i] for i in sorted(keep)])
+
+    for ts, pts in surfaces.items():
+        with open(os.path.join(res_dir, "free_surface_tstar_%.2f.csv" % ts), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["x", "y"])
+            for x, y in pts:
+                w.writerow(["%.6g" % x, "%.6g" % y])
+
+    gained, trap, rect = heat_balance(steps, nbody)
+    exe, clock, nsteps = execution_times(case_dir)
+    t_end = steps[-1]["t"]
+    metrics = {
+        "case": case, "scene": scene, "mesh": mesh_name, "h": info.get("h"),
+        "h_body": info.get("h_body"), "cells": m.n,
+        "execution_time_s": exe, "clock_time_s": clock, "time_steps": nsteps,
+        "t_end": t_end, "t_star_end": dbc.tstar_of_t(t_end),
+        "solver": "interFoam (OpenFOAM v1912), laminar, PISO 3 correctors, MULES, "
+                  "maxCo = maxAlphaCo = %s" % info.get("max_co", 0.5),
+        "temperature": "scalarTransport (phase alpha.water, mixture flux phi) of e = alpha*theta",
+        "heat_gained_J_per_m": gained,
+        "heat_in_through_bodies_J_per_m": trap,
+        "heat_in_through_bodies_rect_J_per_m": rect,
+        "heat_balance_error": (gained - trap) / trap if trap else None,
+        "heat_balance_error_rect": (gained - rect) / rect if rect else None,
+        "heat_air_max_fraction": max((r["heat_air"] / r["heat_content"] for r in rows
+                                      if r["heat_content"] > 0), default=0.0),
+        "water_area_change": (steps[-1]["water_area"] - steps[0]["water_area"])
+                             / steps[0]["water_area"],
+        "front_band_m": FRONT_BAND,
+    }
+    for b in range(nbody):
+        i = max(range(len(steps)), key=lambda j: abs(steps[j]["fx_%d" % b]))
+        metrics["peak_fx_%d" % b] = steps[i]["fx_%d" % b]
+        metrics["peak_fx_%d_t_star" % b] = steps[i]["t_star"]
+        i = max(range(len(steps)), key=lambda j: abs(steps[j]["fy_%d" % b]))
+        metrics["peak_fy_%d" % b] = steps[i]["fy_%d" % b]
+        metrics["q_%d_mean" % b] = (sum(0.5 * (steps[j]["q_%d" % b] + steps[j - 1]["q_%d" % b])
+                                        * (steps[j]["t"] - steps[j - 1]["t"])
+                                        for j in range(1, len(steps))) / t_end)
+    snap = {}
+    for r in rows:
+        for ts in dbc.T_STARS[scene]:
+            if abs(r["t_star"] - ts) < 1e-5:
+                snap["%.2f" % ts] = {"front_x": r["front_x"], "t_mean": r["t_mean"],
+                                     "t_max": r["t_max"], "heat_content": r["heat_content"]}
+    metrics["at_t_star"] = snap
+    json.dump(metrics, open(os.path.join(res_dir, "metrics.json"), "w"), indent=1)
+    return metrics
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("work_dir")
+    ap.add_argument("results_dir")
+    ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES))
+    ap.add_argument("--mesh", required=True)
+    a = ap.parse_args(argv)
+    m = extract(a.work_dir, a.results_dir, dbc.CASE_NAMES[a.case], a.case, a.mesh)
+    print(json.dumps({k: m[k] for k in ("cells", "execution_time_s", "heat_balance_error",
+                                        "heat_air_max_fraction")}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""Run one dam-break reference case (standard library only; called by CASE/run_case.sh).
+
+    run_dam_break.py --case dam_break_cylinder --mesh coarse|medium|fine|smoke
+                     [--t-end T] [--resume] [--max-co C] [--no-vtk] [--extract-only]
+
+Scratch: $OF_WORK_ROOT/CASE-MESH/ (default openfoam_ref/work/). Results:
+$OF_RESULTS_ROOT/CASE/MESH/ (default openfoam_ref/results/).
+
+The run is split into segments that end exactly at the paper's t* values (and at t_end):
+each segment restarts interFoam from the latest time directory with endTime = the next stop
+and a write interval (about 0.02 s) that divides the segment, so that a field directory exists
+at every t*. An interrupted run is continued with --resume (startFrom latestTime).
+"""
+import argparse
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import dam_break_case as dbc  # noqa: E402
+import dam_break_post as post  # noqa: E402
+
+WRITE_DT = 0.02
+
+
+def log(msg):
+    print("[%s] %s" % (time.strftime("%H:%M:%S"), msg), flush=True)
+
+
+def run(cmd, cwd, logname, append=False):
+    logf = os.path.join(cwd, logname)
+    with open(logf, "a" if append else "w") as f:
+        r = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT,
+                           env=dict(os.environ, PWD=os.path.abspath(cwd)))
+    if r.returncode != 0:
+        sys.stderr.write("run_dam_break: step '%s' failed (exit %d), see %s\n"
+                         % (" ".join(cmd), r.returncode, logf))
+        sys.exit(1)
+
+
+def time_dirs(case_dir):
+    out = []
+    for d in os.listdir(case_dir):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(case_dir, d, "alpha.water")):
+            out.append((t, d))
+    return sorted(out)
+
+
+def set_control(case_dir, end_time, write_interval):
+    p = os.path.join(case_dir, "system/controlDict")
+    lines = open(p).read().split("\n")
+    for i, l in enumerate(lines):
+        if l.startswith("endTime "):
+            lines[i] = "endTime         %.10g;" % end_time
+        elif l.startswith("writeInterval "):
+            lines[i] = "writeInterval   %.12g;" % write_interval
+    open(p, "w").write("\n".join(lines))
+
+
+def stops(scene, t_end):
+    ts = [dbc.t_of_tstar(s) for s in dbc.T_STARS[scene]]
+    out = [t for t in ts if t < t_end - 1e-9]
+    out.append(t_end)
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES))
+    ap.add_argument("--mesh", required=True, choices=sorted(dbc.MESHES))
+    ap.add_argument("--t-end", type=float, default=None, help="simulated end time (s)")
+    ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--max-co", type=float, default=0.5)
+    ap.add_argument("--no-vtk", action="store_true")
+    ap.add_argument("--extract-only", action="store_true")
+    a = ap.parse_args(argv)
+
+    scene = dbc.CASE_NAMES[a.case]
+    ref_dir = os.environ.get("OF_REF_DIR", os.path.dirname(HERE))
+    work_root = os.environ.get("OF_WORK_ROOT", os.path.join(ref_dir, "work"))
+    res_root = os.environ.get("OF_RESULTS_ROOT", os.path.join(ref_dir, "results"))
+    wd = os.path.join(work_root, "%s-%s" % (a.case, a.mesh))
+    rd = os.path.join(res_root, a.case, a.mesh)
+    t_end = a.t_end if a.t_end is not None else dbc.t_of_tstar(dbc.T_STAR_END[scene])
+
+    if not a.extract_only:
+        fresh = not (a.resume and os.path.isfile(os.path.join(wd, "constant/polyMesh/owner")))
+        if fresh:
+            if os.path.isdir(wd):
+                shutil.rmtree(wd)
+            os.makedirs(wd)
+            info = dbc.write_case(wd, scene, dbc.MESHES[a.mesh], t_end, a.max_co)
+            info.update(mesh=a.mesh, case=a.case)
+            json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
+            log("%s %s: meshing in %s" % (a.case, a.mesh, wd))
+            run(["sh", "./mesh.sh"], wd, "log.mesh")
+            run(["setFields"], wd, "log.setFields")
+            run(["postProcess", "-func", "writeCellCentres", "-time", "0"], wd, "log.writeCellCentres")
+            run(["postProcess", "-func", "writeCellVolumes", "-time", "0"], wd, "log.writeCellVolumes")
+        else:
+            info = json.load(open(os.path.join(wd, "case_info.json")))
+            info["t_end"] = t_end
+            json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
+            log("%s %s: resuming in %s" % (a.case, a.mesh, wd))
+        for stop in stops(scene, t_end):
+            td = time_dirs(wd)
+            latest = td[-1][0] if td else 0.0
+            if latest >= stop - 1e-7:
+                continue
+            n = max(1, int(round((stop - latest) / WRITE_DT)))
+            set_control(wd, stop, (stop - latest) / n)
+            log("interFoam %.6f -> %.6f (t* %.3f), %d writes" % (latest, stop, dbc.tstar_of_t(stop), n))
+            run(["interFoam"], wd, "log.interFoam", append=True)
+        open(os.path.join(wd, "run_complete"), "w").write("%.10g\n" % t_end)
+        if not a.no_vtk:
+            snaps = post.snapshot_dirs(wd, scene)
+            if snaps:
+                names = ",".join(d for _, _, d in snaps)
+                run(["foamToVTK", "-time", names, "-fields", "(alpha.water U p p_rgh alphaTheta)"],
+                    wd, "log.foamToVTK")
+    log("extracting observables into %s" % rd)
+    post.extract(wd, rd, scene, a.case, a.mesh)
+    log("done")
+
+
+if __name__ == "__main__":
+    main()
