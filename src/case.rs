@@ -176,6 +176,10 @@ pub struct Numerics {
     /// α of the artificial viscosity in the free-surface region (eqs. 10–11).
     #[serde(default = "default_alpha")]
     pub alpha: f64,
+    /// The CFL factor of the shifting magnitude of eq. 12; 1.5 as in δ⁺-SPH (Sun et al. 2017),
+    /// independent of the time-step `cfl`.
+    #[serde(default = "default_shifting_cfl")]
+    pub shifting_cfl: f64,
     /// Largest allowed |ρ − ρ0|/ρ0 before a run stops as unstable.
     #[serde(default = "default_density_tolerance")]
     pub density_tolerance: f64,
@@ -195,6 +199,9 @@ fn default_delta() -> f64 {
 }
 fn default_alpha() -> f64 {
     0.03
+}
+fn default_shifting_cfl() -> f64 {
+    1.5
 }
 fn default_density_tolerance() -> f64 {
     0.2
@@ -378,6 +385,7 @@ impl Case {
         }
         in_range("numerics.delta", n.delta, 0.0, 1.0, false)?;
         in_range("numerics.alpha", n.alpha, 0.0, 1.0, false)?;
+        in_range("numerics.shifting_cfl", n.shifting_cfl, 0.0, 5.0, false)?;
         in_range("numerics.density_tolerance", n.density_tolerance, 0.0, 1.0, true)?;
 
         let m = &self.material;

@@ -1,11 +1,15 @@
 //! The cases shipped in `cases/`, embedded in the binary.
 
 pub const SHIPPED: &[(&str, &str)] = &[
+    ("dam_break", include_str!("../cases/dam_break.toml")),
+    ("dam_break_pysph", include_str!("../cases/dam_break_pysph.toml")),
     ("hydrostatic", include_str!("../cases/hydrostatic.toml")),
+    ("poiseuille", include_str!("../cases/poiseuille.toml")),
+    ("taylor_green", include_str!("../cases/taylor_green.toml")),
 ];
 
 /// The default scene of `cargo run --release`.
-pub const DEFAULT: &str = "hydrostatic";
+pub const DEFAULT: &str = "dam_break";
 
 pub fn shipped(name: &str) -> Option<&'static str> {
     SHIPPED.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)

@@ -67,7 +67,7 @@ impl Integrator {
 
     /// Evaluates the rates at the current state and returns the stable dt (limits recorded).
     pub fn prepare(&mut self, s: &mut Scene, sc: &mut Scheme) -> Result<f64, String> {
-        sc.evaluate(s)?;
+        sc.evaluate(s, true)?;
         let (u, a) = Self::maxima(s, sc);
         if !u.is_finite() || !a.is_finite() {
             return Err(format!("non-finite velocity or acceleration at t = {:.6e} (max |u| = {u}, max |a| = {a})", s.t));
@@ -92,7 +92,7 @@ impl Integrator {
         // half step with the rates at t
         self.advance(s, sc, 0.5 * dt);
         s.t += 0.5 * dt;
-        sc.evaluate(s)?;
+        sc.evaluate(s, false)?;
         // full step from the saved state with the midpoint rates
         self.advance(s, sc, dt);
         s.t += 0.5 * dt;
@@ -137,7 +137,7 @@ impl Integrator {
     /// Eq. 12 with the free-surface treatment.
     fn shift(&self, s: &mut Scene, sc: &Scheme) {
         let h = s.kernel.h;
-        let scale = s.case.numerics.cfl * (self.u_max / s.eos.c0) * 4.0 * h * h;
+        let scale = s.case.numerics.shifting_cfl * (self.u_max / s.eos.c0) * 4.0 * h * h;
         let f = &mut s.fluid;
         let (rates, geo, fsr) = (&sc.rates, &sc.geo, &sc.fs_region);
         let fs_on = sc.terms.free_surface;

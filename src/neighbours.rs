@@ -6,6 +6,33 @@
 
 use rayon::prelude::*;
 
+/// Skin of the neighbour lists, as a fraction of the support radius: lists built with radius
+/// `(1 + SKIN)·2h` stay valid while no particle moves more than `SKIN·h` (a few steps at the
+/// acoustic limit, where a particle moves at most `cfl·h·U/c0 ≈ 0.025h` a step).
+pub const SKIN: f64 = 0.1;
+
+/// The neighbour loop: `visit(i, x, y, xi, yi, r2max, f)` calls `f(j, dx, dy, r²)` for each
+/// particle j of the indexed set (positions `x, y`) with `r² < r2max` around query i at
+/// `(xi, yi)`, `(dx, dy) = r_i − r_j` (minimum image). A `CellGrid` answers any point;
+/// a `NeighbourList` answers the queries it was built for.
+pub trait Neighbours: Sync {
+    fn visit<F: FnMut(usize, f64, f64, f64)>(&self, i: usize, x: &[f64], y: &[f64], xi: f64, yi: f64, r2max: f64, f: F);
+}
+
+impl Neighbours for CellGrid {
+    #[inline(always)]
+    fn visit<F: FnMut(usize, f64, f64, f64)>(&self, _i: usize, x: &[f64], y: &[f64], xi: f64, yi: f64, r2max: f64, f: F) {
+        self.for_each_near(x, y, xi, yi, r2max, f)
+    }
+}
+
+impl Neighbours for NeighbourList {
+    #[inline(always)]
+    fn visit<F: FnMut(usize, f64, f64, f64)>(&self, i: usize, x: &[f64], y: &[f64], xi: f64, yi: f64, r2max: f64, f: F) {
+        self.for_each(i, x, y, xi, yi, r2max, f)
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct CellGrid {
     lo: [f64; 2],
@@ -301,5 +328,130 @@ mod tests {
         let e = g.build(&[0.5, 1.5], &[0.5, 0.5]).unwrap_err();
         assert_eq!(e.index, 1);
         assert!(CellGrid::new([0.0, 0.0], [0.25, 1.0], 0.1, [true, false]).is_err());
+    }
+}
+
+/// Neighbour lists of a set of query points against an indexed set, built by one sweep of a
+/// `CellGrid` with the radius `r_list` (support plus a skin, so that a list stays valid while
+/// particles move less than half the skin). Stored as one compressed row block per chunk of
+/// `CHUNK` queries, so that rayon builds it without atomics and buffers are reused step to step.
+#[derive(Clone, Debug, Default)]
+pub struct NeighbourList {
+    chunks: Vec<ListChunk>,
+    period: [Option<f64>; 2],
+    len: usize,
+    /// Size of the indexed set the lists point into.
+    indexed: usize,
+}
+
+#[derive(Clone, Debug, Default)]
+struct ListChunk {
+    start: Vec<u32>,
+    j: Vec<u32>,
+}
+
+const CHUNK: usize = 128;
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn visit_list<F: FnMut(usize, f64, f64, f64)>(js: &[u32], x: &[f64], y: &[f64], xi: f64, yi: f64, r2max: f64, period: [Option<f64>; 2], mut f: F) {
+    for &j in js {
+        let j = j as usize;
+        // SAFETY: every listed j indexes the set the list was built on, whose length
+        // `for_each` has checked against x and y.
+        let (xj, yj) = unsafe { (*x.get_unchecked(j), *y.get_unchecked(j)) };
+        let mut dx = xi - xj;
+        let mut dy = yi - yj;
+        if let Some(l) = period[0] {
+            dx -= l * (dx / l).round();
+        }
+        if let Some(l) = period[1] {
+            dy -= l * (dy / l).round();
+        }
+        let r2 = dx * dx + dy * dy;
+        if r2 < r2max {
+            f(j, dx, dy, r2);
+        }
+    }
+}
+
+impl NeighbourList {
+    /// Lists, for each query point q, the indexed particles of `grid` within `r_list`.
+    pub fn build(&mut self, grid: &CellGrid, x: &[f64], y: &[f64], qx: &[f64], qy: &[f64], r_list: f64) {
+        let n = qx.len();
+        let nc = n.div_ceil(CHUNK);
+        self.chunks.resize_with(nc, ListChunk::default);
+        self.period = grid.period();
+        self.len = n;
+        self.indexed = x.len();
+        let r2 = r_list * r_list;
+        self.chunks.par_iter_mut().enumerate().for_each(|(c, ch)| {
+            ch.start.clear();
+            ch.j.clear();
+            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                ch.start.push(ch.j.len() as u32);
+                grid.for_each_near(x, y, qx[i], qy[i], r2, |j, _, _, _| ch.j.push(j as u32));
+            }
+            ch.start.push(ch.j.len() as u32);
+        });
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Total number of listed pairs.
+    pub fn pairs(&self) -> usize {
+        self.chunks.iter().map(|c| c.j.len()).sum()
+    }
+
+    /// Calls `f(j, dx, dy, r²)` for each listed neighbour j of query i (at `(xi, yi)`) with
+    /// `r² < r2max`, `(dx, dy) = r_i − r_j` (minimum image): the same contract as
+    /// `CellGrid::for_each_near`.
+    #[inline(always)]
+    pub fn for_each<F: FnMut(usize, f64, f64, f64)>(&self, i: usize, x: &[f64], y: &[f64], xi: f64, yi: f64, r2max: f64, f: F) {
+        let ch = &self.chunks[i / CHUNK];
+        let k = i % CHUNK;
+        let js = &ch.j[ch.start[k] as usize..ch.start[k + 1] as usize];
+        assert!(x.len() == self.indexed && y.len() == self.indexed, "positions do not match the indexed set");
+        visit_list(js, x, y, xi, yi, r2max, self.period, f)
+    }
+}
+
+#[cfg(test)]
+mod list_tests {
+    use super::*;
+
+    #[test]
+    fn list_matches_grid() {
+        let mut s = 3u64;
+        let mut rnd = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for periodic in [[false, false], [true, true]] {
+            let mut g = CellGrid::new([0.0, 0.0], [1.0, 1.0], 0.11, periodic).unwrap();
+            let x: Vec<f64> = (0..2000).map(|_| rnd()).collect();
+            let y: Vec<f64> = (0..2000).map(|_| rnd()).collect();
+            g.build(&x, &y).unwrap();
+            let mut l = NeighbourList::default();
+            l.build(&g, &x, &y, &x, &y, 0.11);
+            for i in 0..x.len() {
+                let (mut a, mut b) = (Vec::new(), Vec::new());
+                g.for_each_near(&x, &y, x[i], y[i], 0.01, |j, dx, dy, _| a.push((j, dx, dy)));
+                l.for_each(i, &x, &y, x[i], y[i], 0.01, |j, dx, dy, _| b.push((j, dx, dy)));
+                a.sort_by(|p, q| p.0.cmp(&q.0));
+                b.sort_by(|p, q| p.0.cmp(&q.0));
+                assert_eq!(a.len(), b.len());
+                for (p, q) in a.iter().zip(&b) {
+                    assert_eq!(p.0, q.0);
+                    assert!((p.1 - q.1).abs() < 1e-12 && (p.2 - q.2).abs() < 1e-12);
+                }
+            }
+        }
     }
 }

@@ -164,8 +164,12 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
             failure = Some(e);
             break;
         }
-        if scene.step % 25 == 0 {
-            scene.sort_fluid();
+        if scene.step % 50 == 0 {
+            if let Err(e) = scene.sort_fluid() {
+                failure = Some(e);
+                break;
+            }
+            scheme.invalidate_lists();
         }
         if let Some(b) = &bar {
             b.set_position((1000.0 * scene.t / t_end.max(1e-300)) as u64);
@@ -194,6 +198,14 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
         "particle_steps_per_second": if wall > 0.0 { n_total * scene.step as f64 / wall } else { 0.0 },
         "threads": rayon::current_num_threads(),
         "status": if failure.is_some() { "unstable" } else { "ok" },
+        "neighbour_list_builds": scheme.list_builds,
+        "phase_seconds": {
+            "grid": scheme.phase_seconds[0],
+            "ghosts": scheme.phase_seconds[1],
+            "geometry": scheme.phase_seconds[2],
+            "free_surface": scheme.phase_seconds[3],
+            "rates": scheme.phase_seconds[4],
+        },
         "metrics": {
             "mass_change_relative": (tot.mass - tot0.mass) / tot0.mass,
             "max_density_deviation": max_rho_dev,

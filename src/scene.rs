@@ -81,7 +81,7 @@ impl Scene {
         let lo_pad = |axis: usize, s: Side| if periodic[axis] { 0.0 } else if d.walls.contains(&s) { t + margin } else { margin };
         let grid_lo = [-lo_pad(0, Side::Left), -lo_pad(1, Side::Bottom)];
         let grid_hi = [d.width + lo_pad(0, Side::Right), d.height + lo_pad(1, Side::Top)];
-        let mut fluid_grid = CellGrid::new(grid_lo, grid_hi, kernel.support(), periodic)?;
+        let mut fluid_grid = CellGrid::new(grid_lo, grid_hi, kernel.support() * (1.0 + crate::neighbours::SKIN), periodic)?;
         let mut wall_grid = fluid_grid.clone();
         let mut scene = Scene { case: case.clone(), dx, kernel, eos, fluid, walls, fluid_grid: fluid_grid.clone(), wall_grid: wall_grid.clone(), bodies, grid_lo, grid_hi, t: 0.0, step: 0 };
         // ghosts are fixed: sort them by cell once
@@ -92,7 +92,7 @@ impl Scene {
         fluid_grid.build(&scene.fluid.x, &scene.fluid.y).map_err(|e| format!("a fluid particle lies outside the grid at ({}, {})", e.x, e.y))?;
         scene.fluid_grid = fluid_grid;
         scene.wall_grid = wall_grid;
-        scene.sort_fluid();
+        scene.sort_fluid()?;
         Ok(scene)
     }
 
@@ -102,9 +102,10 @@ impl Scene {
     }
 
     /// Reorders the fluid particles by cell (memory follows space), then rebuilds the grid.
-    pub fn sort_fluid(&mut self) {
+    pub fn sort_fluid(&mut self) -> Result<(), String> {
+        self.rebuild_fluid_grid()?;
         self.fluid.permute(self.fluid_grid.cell_order());
-        self.rebuild_fluid_grid().expect("the same particles fit the same grid");
+        self.rebuild_fluid_grid()
     }
 
     /// Fluid volumes m/ρ into `out`.

@@ -5,7 +5,7 @@
 use crate::case::{Case, Side, WallCondition};
 use crate::geometry::BodyShape;
 use crate::kernel::Kernel;
-use crate::neighbours::CellGrid;
+use crate::neighbours::Neighbours;
 use crate::particles::{Kind, Particle, Particles};
 use crate::scheme::eos::Eos;
 use rayon::prelude::*;
@@ -202,8 +202,9 @@ impl Walls {
     }
 
     /// Eqs. 13–14: ghost pressure (→ density by eq. 4), viscous velocity and temperature from
-    /// the fluid around each ghost. `fluid_vol` are the fluid volumes m/ρ.
-    pub fn update(&mut self, k: &Kernel, fluid: &Particles, fluid_vol: &[f64], grid: &CellGrid, gravity: [f64; 2], eos: &Eos) {
+    /// the fluid around each ghost. `fluid_vol` are the fluid volumes m/ρ; `near` finds the
+    /// fluid around each ghost (the fluid grid, or lists built for the ghosts).
+    pub fn update<N: Neighbours>(&mut self, k: &Kernel, fluid: &Particles, fluid_vol: &[f64], near: &N, gravity: [f64; 2], eos: &Eos) {
         let (fx, fy, fvx, fvy, fp, frho) = (&fluid.x, &fluid.y, &fluid.vx, &fluid.vy, &fluid.p, &fluid.rho);
         let ft = fluid.temperature.as_deref();
         let s = &mut self.set;
@@ -214,7 +215,7 @@ impl Walls {
         let r2max = k.support2();
         let update_one = |w: usize, p: &mut f64, rho: &mut f64, uvx: &mut f64, uvy: &mut f64, t: Option<&mut f64>| {
             let (mut sw, mut sp, mut srx, mut sry, mut swv, mut sux, mut suy, mut st) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-            grid.for_each_near(fx, fy, wx[w], wy[w], r2max, |f, dx, dy, r2| {
+            near.visit(w, fx, fy, wx[w], wy[w], r2max, |f, dx, dy, r2| {
                 let wk = k.w(r2.sqrt());
                 sw += wk;
                 sp += fp[f] * wk;

@@ -11,7 +11,8 @@ pub mod free_surface;
 pub mod momentum;
 pub mod shifting;
 
-use crate::operators::{f_ij, invert_or_identity, min_eigenvalue};
+use crate::neighbours::{NeighbourList, SKIN};
+use crate::operators::{invert_or_identity, min_eigenvalue};
 use crate::scene::Scene;
 use nalgebra::Matrix2;
 use rayon::prelude::*;
@@ -36,7 +37,6 @@ pub struct Geometry {
     /// Kernel sum Σ W V (fluid and ghosts).
     pub gamma: f64,
     pub normal: [f64; 2],
-    pub grad_rho: [f64; 2],
 }
 
 /// Pass-2 results per fluid particle.
@@ -53,10 +53,23 @@ pub struct Rates {
 pub struct Scheme {
     pub terms: Terms,
     pub geo: Vec<Geometry>,
+    /// ⟨∇ρ⟩ᴸ of pass 1, apart from `geo` for the neighbour reads of the δ-term.
+    pub grad_rho: Vec<[f64; 2]>,
     pub rates: Vec<Rates>,
     pub surface: Vec<bool>,
     pub fs_region: Vec<bool>,
     pub vol: Vec<f64>,
+    /// Seconds spent in: grid, ghosts, geometry (pass 1), free surface, rates (pass 2).
+    pub phase_seconds: [f64; 5],
+    /// Neighbour lists: fluid→fluid, fluid→ghosts, ghosts→fluid (built with a skin).
+    pub ff: NeighbourList,
+    pub fw: NeighbourList,
+    pub wf: NeighbourList,
+    x_built: Vec<f64>,
+    y_built: Vec<f64>,
+    lists_valid: bool,
+    /// How often the lists were rebuilt.
+    pub list_builds: u64,
     mu: f64,
     conductivity_over_cp: f64,
     delta: f64,
@@ -79,10 +92,19 @@ impl Scheme {
         Scheme {
             terms,
             geo: Vec::new(),
+            grad_rho: Vec::new(),
             rates: Vec::new(),
             surface: Vec::new(),
             fs_region: Vec::new(),
             vol: Vec::new(),
+            phase_seconds: [0.0; 5],
+            ff: NeighbourList::default(),
+            fw: NeighbourList::default(),
+            wf: NeighbourList::default(),
+            x_built: Vec::new(),
+            y_built: Vec::new(),
+            lists_valid: false,
+            list_builds: 0,
             mu: c.material.rho0 * c.material.nu,
             conductivity_over_cp: match (c.material.conductivity, c.material.cp) {
                 (Some(k), Some(cp)) => k / cp,
@@ -98,23 +120,80 @@ impl Scheme {
         self.terms.delta_sph || self.terms.free_surface || self.terms.shifting
     }
 
-    /// Grid, ghosts, pass 1 and pass 2 at the scene's current state.
-    pub fn evaluate(&mut self, s: &mut Scene) -> Result<(), String> {
-        s.rebuild_fluid_grid()?;
+    /// Marks the neighbour lists stale (after particles were reordered, inserted or removed).
+    pub fn invalidate_lists(&mut self) {
+        self.lists_valid = false;
+    }
+
+    /// Whether some fluid particle moved more than `SKIN·h` since the lists were built (then a
+    /// pair may have come within the support unlisted; `(1 + SKIN)·2h` lists allow `SKIN·h` each).
+    fn lists_stale(&self, s: &Scene) -> bool {
+        let f = &s.fluid;
+        if !self.lists_valid || self.x_built.len() != f.len() {
+            return true;
+        }
+        let lim2 = (SKIN * s.kernel.h).powi(2);
+        let per = s.fluid_grid.period();
+        (0..f.len()).into_par_iter().any(|i| {
+            let mut dx = f.x[i] - self.x_built[i];
+            let mut dy = f.y[i] - self.y_built[i];
+            if let Some(l) = per[0] {
+                dx -= l * (dx / l).round();
+            }
+            if let Some(l) = per[1] {
+                dy -= l * (dy / l).round();
+            }
+            dx * dx + dy * dy > lim2
+        })
+    }
+
+    /// Ghosts, pass 1 and pass 2 at the scene's current state. The grid and the neighbour
+    /// lists are rebuilt when a particle has moved more than the skin allows (Verlet lists).
+    /// `start`: the start of a step, where pass 1 and free-surface detection run; at the
+    /// midpoint their results are kept (L_i, λ_i, ⟨∇ρ⟩ᴸ lag by dt/2).
+    pub fn evaluate(&mut self, s: &mut Scene, start: bool) -> Result<(), String> {
+        let fresh = self.lists_stale(s);
+        let mut clock = std::time::Instant::now();
+        let mut lap = |k: usize, ps: &mut [f64; 5]| {
+            let now = std::time::Instant::now();
+            ps[k] += (now - clock).as_secs_f64();
+            clock = now;
+        };
         let n = s.fluid.len();
+        if fresh {
+            s.rebuild_fluid_grid()?;
+            let r = s.kernel.support() * (1.0 + SKIN);
+            let (f, w) = (&s.fluid, &s.walls.set);
+            self.ff.build(&s.fluid_grid, &f.x, &f.y, &f.x, &f.y, r);
+            self.fw.build(&s.wall_grid, &w.x, &w.y, &f.x, &f.y, r);
+            self.wf.build(&s.fluid_grid, &f.x, &f.y, &w.x, &w.y, r);
+            self.x_built.clear();
+            self.x_built.extend_from_slice(&f.x);
+            self.y_built.clear();
+            self.y_built.extend_from_slice(&f.y);
+            self.lists_valid = true;
+            self.list_builds += 1;
+        }
         s.fluid_volumes(&mut self.vol);
-        s.walls.update(&s.kernel, &s.fluid, &self.vol, &s.fluid_grid, s.case.material.gravity, &s.eos);
+        lap(0, &mut self.phase_seconds);
+        s.walls.update(&s.kernel, &s.fluid, &self.vol, &self.wf, s.case.material.gravity, &s.eos);
+        lap(1, &mut self.phase_seconds);
         self.geo.resize(n, Geometry::default());
+        self.grad_rho.resize(n, [0.0; 2]);
         self.rates.resize(n, Rates::default());
         self.surface.resize(n, false);
         self.fs_region.resize(n, false);
-        if self.needs_geometry() {
+        // at the midpoint the geometry of the step's start is kept (L_i, ⟨∇ρ⟩ᴸ lag by dt/2)
+        if self.needs_geometry() && start {
             self.pass_geometry(s);
+            lap(2, &mut self.phase_seconds);
             if self.terms.free_surface {
                 self.detect_free_surface(s);
+                lap(3, &mut self.phase_seconds);
             }
         }
-        self.pass_rates(s);
+        self.pass_rates(s, !start);
+        lap(4, &mut self.phase_seconds);
         Ok(())
     }
 
@@ -124,8 +203,9 @@ impl Scheme {
         let f = &s.fluid;
         let w = &s.walls.set;
         let vol = &self.vol;
+        let (ff, fw) = (&self.ff, &self.fw);
         let r2max = k.support2();
-        self.geo.par_iter_mut().enumerate().for_each(|(i, g)| {
+        self.geo.par_iter_mut().zip(self.grad_rho.par_iter_mut()).enumerate().for_each(|(i, (g, gro))| {
             let (xi, yi, rhoi) = (f.x[i], f.y[i], f.rho[i]);
             let mut b = [0.0; 3];
             let mut gam = 0.0;
@@ -144,8 +224,8 @@ impl Scheme {
                 gr[0] += drho * gf * dx * vj;
                 gr[1] += drho * gf * dy * vj;
             };
-            s.fluid_grid.for_each_near(&f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], f.rho[j] - rhoi));
-            s.wall_grid.for_each_near(&w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, w.mass[j] / w.rho[j], w.rho[j] - rhoi));
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], f.rho[j] - rhoi));
+            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, w.mass[j] / w.rho[j], w.rho[j] - rhoi));
             let bm = Matrix2::new(b[0], b[1], b[1], b[2]);
             let l = invert_or_identity(&bm);
             let nv = l * nalgebra::Vector2::new(sg[0], sg[1]);
@@ -155,7 +235,7 @@ impl Scheme {
             g.gamma = gam;
             g.normal = if nn > 0.0 { [-nv.x / nn, -nv.y / nn] } else { [0.0, 0.0] };
             let grv = l * nalgebra::Vector2::new(gr[0], gr[1]);
-            g.grad_rho = [grv.x, grv.y];
+            *gro = [grv.x, grv.y];
         });
     }
 
@@ -167,6 +247,7 @@ impl Scheme {
         let f = &s.fluid;
         let w = &s.walls.set;
         let geo = &self.geo;
+        let (ff, fw) = (&self.ff, &self.fw);
         let r2max = k.support2();
         self.surface.par_iter_mut().enumerate().for_each(|(i, fs)| {
             let g = &geo[i];
@@ -177,13 +258,13 @@ impl Scheme {
             } else {
                 let mut blocked = false;
                 let n = g.normal;
-                s.fluid_grid.for_each_near(&f.x, &f.y, f.x[i], f.y[i], r2max, |j, dx, dy, r2| {
+                ff.for_each(i, &f.x, &f.y, f.x[i], f.y[i], r2max, |j, dx, dy, r2| {
                     if j != i && in_scan_region(h, n, dx, dy, r2) {
                         blocked = true;
                     }
                 });
                 if !blocked {
-                    s.wall_grid.for_each_near(&w.x, &w.y, f.x[i], f.y[i], r2max, |_, dx, dy, r2| {
+                    fw.for_each(i, &w.x, &w.y, f.x[i], f.y[i], r2max, |_, dx, dy, r2| {
                         if in_scan_region(h, n, dx, dy, r2) {
                             blocked = true;
                         }
@@ -196,14 +277,14 @@ impl Scheme {
         self.fs_region.par_iter_mut().enumerate().for_each(|(i, r)| {
             let mut near = surf[i];
             if !near {
-                s.fluid_grid.for_each_near(&f.x, &f.y, f.x[i], f.y[i], r2max, |j, _, _, _| near |= surf[j]);
+                ff.for_each(i, &f.x, &f.y, f.x[i], f.y[i], r2max, |j, _, _, _| near |= surf[j]);
             }
             *r = near;
         });
     }
 
-    /// Pass 2: the fused rates.
-    fn pass_rates(&mut self, s: &Scene) {
+    /// Pass 2: the fused rates; the shifting sums only where they are used (the midpoint).
+    fn pass_rates(&mut self, s: &Scene, with_shifting: bool) {
         let t = self.terms;
         let k = &s.kernel;
         let h = k.h;
@@ -211,11 +292,14 @@ impl Scheme {
         let wl = &s.walls;
         let w = &wl.set;
         let vol = &self.vol;
-        let geo = &self.geo;
+        let grad_rho = &self.grad_rho;
         let fsr = &self.fs_region;
+        let (ff, fw) = (&self.ff, &self.fw);
+        let shift_on = t.shifting && with_shifting;
         let r2max = k.support2();
         let c0 = s.eos.c0;
         let rho0 = s.eos.rho0;
+        let eta2 = 1e-4 * h * h;
         let g = s.case.material.gravity;
         let (mu, kcp, delta, alpha, inv_w_dx) = (self.mu, self.conductivity_over_cp, self.delta, self.alpha, self.inv_w_dx);
         let ft = f.temperature.as_deref();
@@ -228,14 +312,12 @@ impl Scheme {
             let av_coef = alpha * c0 * h * rho0 * inv_rho;
             let kappa_i = kcp * inv_rho;
             let ti = ft.map_or(0.0, |tt| tt[i]);
-            let gi = geo.get(i).map_or([0.0; 2], |g| g.grad_rho);
+            let gi = grad_rho[i];
             let fs_i = fsr[i];
             let mut r = Rates::default();
             let mut dsum = 0.0;
-            s.fluid_grid.for_each_near(&f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| {
-                if j == i {
-                    return;
-                }
+            // the self pair (j = i) contributes nothing: every term carries r_ij or u_j − u_i
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| {
                 let rr = r2.sqrt();
                 let gf = k.grad_factor(rr);
                 let vj = vol[j];
@@ -244,9 +326,9 @@ impl Scheme {
                 let a = momentum::pressure_pair(inv_rho, pi, f.p[j], gf, dx, dy, vj);
                 r.ax += a[0];
                 r.ay += a[1];
-                let fij = if t.viscosity || t.delta_sph || t.heat { f_ij(k, r2) } else { 0.0 };
+                let fij = gf * r2 / (r2 + eta2);
                 if t.delta_sph {
-                    dsum += continuity::delta_pair(rhoi, f.rho[j], gi, geo[j].grad_rho, fij, dx, dy, vj);
+                    dsum += continuity::delta_pair(rhoi, f.rho[j], gi, grad_rho[j], fij, dx, dy, vj);
                 }
                 if t.viscosity {
                     let a = momentum::viscous_pair(nu_i, fij, [-du[0], -du[1]], vj);
@@ -254,20 +336,20 @@ impl Scheme {
                     r.ay += a[1];
                 }
                 if t.artificial_viscosity && (fs_i || fsr[j]) {
-                    let a = momentum::artificial_viscosity_pair(av_coef, du, gf, dx, dy, r2, vj);
+                    let a = momentum::artificial_viscosity_pair(av_coef, du, gf, dx, dy, r2, eta2, vj);
                     r.ax += a[0];
                     r.ay += a[1];
                 }
                 if let Some(ft) = ft {
                     r.dtemp += energy::conduction_pair(kappa_i, fij, ti, ft[j], vj);
                 }
-                if t.shifting {
+                if shift_on {
                     let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, f.mass[j], rhoi, f.rho[j]);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
             });
-            s.wall_grid.for_each_near(&w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
+            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
                 let rr = r2.sqrt();
                 let gf = k.grad_factor(rr);
                 let vj = w.mass[j] / w.rho[j];
@@ -277,7 +359,7 @@ impl Scheme {
                 let a = momentum::pressure_pair(inv_rho, pi, w.p[j], gf, dx, dy, vj);
                 r.ax += a[0];
                 r.ay += a[1];
-                let fij = if t.viscosity || t.heat { f_ij(k, r2) } else { 0.0 };
+                let fij = gf * r2 / (r2 + eta2);
                 if t.viscosity {
                     let a = momentum::viscous_pair(nu_i, fij, [ui[0] - wl.visc_vx[j], ui[1] - wl.visc_vy[j]], vj);
                     r.ax += a[0];
@@ -286,7 +368,7 @@ impl Scheme {
                 if let (Some(_), Some(wt)) = (ft, wt) {
                     r.dtemp += energy::conduction_pair(kappa_i, fij, ti, wt[j], vj);
                 }
-                if t.shifting {
+                if shift_on {
                     let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, w.mass[j], rhoi, w.rho[j]);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];

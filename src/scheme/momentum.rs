@@ -16,11 +16,12 @@ pub fn viscous_pair(nu_i: f64, fij: f64, du_ij: [f64; 2], vj: f64) -> [f64; 2] {
     [c * du_ij[0], c * du_ij[1]]
 }
 
-/// Artificial-viscosity acceleration of one pair: `coef = α c0 h ρ0/ρ_i`, `du = u_j − u_i`.
+/// Artificial-viscosity acceleration of one pair: `coef = α c0 h ρ0/ρ_i`, `du = u_j − u_i`;
+/// `|r_ij|²` is regularised by `eta2 = (0.01h)²` as in `F_ij` (Monaghan's usual form).
 #[inline(always)]
-pub fn artificial_viscosity_pair(coef: f64, du: [f64; 2], gf: f64, dx: f64, dy: f64, r2: f64, vj: f64) -> [f64; 2] {
+pub fn artificial_viscosity_pair(coef: f64, du: [f64; 2], gf: f64, dx: f64, dy: f64, r2: f64, eta2: f64, vj: f64) -> [f64; 2] {
     // (r_j − r_i) = −(dx, dy)
-    let pi = -(du[0] * dx + du[1] * dy) / r2;
+    let pi = -(du[0] * dx + du[1] * dy) / (r2 + eta2);
     let c = coef * pi * gf * vj;
     [c * dx, c * dy]
 }

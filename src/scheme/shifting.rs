@@ -1,5 +1,7 @@
 //! Particle shifting, eq. 12 (Sun et al. 2018):
-//! `δr_i = −CFL (U_max/c0) 4h² Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij m_j/(ρ_i + ρ_j)`, R = 0.2, n = 4.
+//! `δr_i = −CFL (U_max/c0) 4h² Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij m_j/(ρ_i + ρ_j)`, R = 0.2, n = 4,
+//! with CFL = `numerics.shifting_cfl` (1.5, the δ⁺-SPH value; the time-step Courant number of
+//! 0.25 gives a shift too weak to stop the tensile clumping of the Taylor–Green vortex at p0 = 0).
 //! Near the free surface (region F_s) the normal component is removed; isolated particles
 //! (kernel sum below `ISOLATED_KERNEL_SUM`) are not shifted (Sun et al. 2017).
 
