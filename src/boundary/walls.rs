@@ -27,6 +27,8 @@ pub struct Walls {
     pub wall_temperature: Option<Vec<f64>>,
     /// Depth of each ghost below the wall surface.
     pub depth: Vec<f64>,
+    /// Free-surface flows: ghost pressure floored at the ambient 0 (no wall suction).
+    pub no_suction: bool,
 }
 
 /// What a generator returns per ghost: position, volume, inward normal, depth.
@@ -153,6 +155,7 @@ impl Walls {
             free_slip: vec![],
             wall_temperature: heat.then(Vec::new),
             depth: vec![],
+            no_suction: case.physics.free_surface,
         };
         let add = |w: &mut Walls, g: Ghost, body: i32, vel: [f64; 2], cond: WallCondition, tw: Option<f64>| {
             w.set.push(Particle {
@@ -205,6 +208,7 @@ impl Walls {
     /// the fluid around each ghost. `fluid_vol` are the fluid volumes m/ρ; `near` finds the
     /// fluid around each ghost (the fluid grid, or lists built for the ghosts).
     pub fn update<N: Neighbours>(&mut self, k: &Kernel, fluid: &Particles, fluid_vol: &[f64], near: &N, gravity: [f64; 2], eos: &Eos) {
+        let no_suction = self.no_suction;
         let (fx, fy, fvx, fvy, fp, frho) = (&fluid.x, &fluid.y, &fluid.vx, &fluid.vy, &fluid.p, &fluid.rho);
         let ft = fluid.temperature.as_deref();
         let s = &mut self.set;
@@ -233,6 +237,11 @@ impl Walls {
             if sw > 0.0 {
                 // fixed walls: a_w = 0
                 *p = (sp + gravity[0] * srx + gravity[1] * sry) / sw;
+                if no_suction {
+                    // free-surface flow: the ambient pressure is 0 and a wall cannot pull on the
+                    // liquid (the tension of thin jets along a wall would draw particles into it)
+                    *p = p.max(0.0);
+                }
                 let (ut, vt) = (sux / swv, suy / swv);
                 if slip[w] {
                     let un = (ut - uw) * nx[w] + (vt - vw) * ny[w];

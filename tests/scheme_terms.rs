@@ -1,0 +1,147 @@
+//! Unit checks of the stabilising terms of the scheme (SPEC §1): the δ-term (eqs. 8–9, with
+//! the diffusive sign), particle shifting (eq. 12) and free-surface detection (λ criterion).
+
+use thermosph::case::Case;
+use thermosph::scene::Scene;
+use thermosph::scheme::{shifting, Scheme};
+
+/// A block of fluid at rest, without gravity, with the given physics switches.
+fn block(periodic: bool, physics: &str) -> Scene {
+    let per = if periodic { "periodic = [\"x\", \"y\"]" } else { "" };
+    let text = format!(
+        r#"
+[case]
+name = "block"
+[domain]
+width = 1.0
+height = 1.0
+{per}
+[[fluid]]
+min = [{lo}, {lo}]
+max = [{hi}, {hi}]
+[material]
+rho0 = 1000.0
+nu = 1.0e-3
+[numerics]
+dx = 0.025
+h_over_dx = 2.0
+c0 = 10.0
+[physics]
+{physics}
+[output]
+t_end = 0.0
+interval = 1.0
+"#,
+        lo = if periodic { 0.0 } else { 0.25 },
+        hi = if periodic { 1.0 } else { 0.75 },
+    );
+    Scene::new(&Case::parse(&text).unwrap()).unwrap()
+}
+
+fn lcg(s: &mut u64) -> f64 {
+    *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    (*s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+}
+
+/// The δ-term alone (fluid at rest): dρ/dt = δ h c0 D_i.
+fn delta_rate(s: &mut Scene) -> Vec<f64> {
+    let mut sc = Scheme::new(s);
+    sc.evaluate(s, true).unwrap();
+    sc.rates.iter().map(|r| r.drho).collect()
+}
+
+#[test]
+fn delta_term_damps_noise() {
+    let mut s = block(true, "delta_sph = true");
+    let mut seed = 1;
+    let rho0 = s.eos.rho0;
+    for i in 0..s.fluid.len() {
+        s.fluid.rho[i] = rho0 * (1.0 + 1e-3 * lcg(&mut seed));
+        s.fluid.p[i] = s.eos.pressure(s.fluid.rho[i]);
+    }
+    let mean = s.fluid.rho.iter().sum::<f64>() / s.fluid.len() as f64;
+    let var = |r: &[f64]| r.iter().map(|x| (x - mean).powi(2)).sum::<f64>();
+    let d = delta_rate(&mut s);
+    // d/dt Σ(ρ − ρ̄)² = 2 Σ (ρ − ρ̄) dρ/dt < 0: the term is diffusive (SPEC §1 sign)
+    let production: f64 = s.fluid.rho.iter().zip(&d).map(|(r, dr)| (r - mean) * dr).sum();
+    assert!(production < 0.0, "the δ-term must dissipate density noise, got {production}");
+    // an explicit step of a tenth of the diffusive limit lowers the variance
+    let dt = 0.1 * s.dx * s.dx / (s.case.numerics.delta * s.kernel.h * s.eos.c0);
+    let after: Vec<f64> = s.fluid.rho.iter().zip(&d).map(|(r, dr)| r + dt * dr).collect();
+    let (v0, v1) = (var(&s.fluid.rho), var(&after));
+    assert!(v1 < 0.9 * v0, "variance {v0:e} → {v1:e}");
+}
+
+#[test]
+fn delta_term_vanishes_for_a_linear_field() {
+    let mut s = block(false, "delta_sph = true");
+    let rho0 = s.eos.rho0;
+    for i in 0..s.fluid.len() {
+        s.fluid.rho[i] = rho0 * (1.0 + 0.01 * s.fluid.x[i] - 0.02 * s.fluid.y[i]);
+        s.fluid.p[i] = s.eos.pressure(s.fluid.rho[i]);
+    }
+    let d = delta_rate(&mut s);
+    let scale = s.case.numerics.delta * s.kernel.h * s.eos.c0 * rho0 * 0.02 / s.kernel.h;
+    // ψ_ij vanishes with the renormalised gradient, at the block's edges as well
+    let worst = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(worst < 1e-9 * scale, "largest δ-rate {worst:e} (scale {scale:e})");
+}
+
+/// Shifting displacement of eq. 12 at the midpoint evaluation, for a flow speed U.
+fn shifts(s: &mut Scene, u: f64) -> Vec<[f64; 2]> {
+    let mut sc = Scheme::new(s);
+    sc.evaluate(s, true).unwrap();
+    sc.evaluate(s, false).unwrap();
+    let h = s.kernel.h;
+    let scale = s.case.numerics.shifting_cfl * (u / s.eos.c0) * 4.0 * h * h;
+    (0..s.fluid.len())
+        .map(|i| shifting::displacement(sc.rates[i].shift, scale, sc.fs_region.get(i).copied().unwrap_or(false), sc.geo[i].gamma < shifting::ISOLATED_KERNEL_SUM, sc.geo[i].normal))
+        .collect()
+}
+
+#[test]
+fn shifting_keeps_a_regular_lattice_and_spreads_a_clump() {
+    let mut s = block(true, "shifting = true");
+    let d = shifts(&mut s, 1.0);
+    let worst = d.iter().map(|v| v[0].hypot(v[1])).fold(0.0, f64::max);
+    assert!(worst < 1e-12 * s.dx, "a regular lattice moved by {worst:e}");
+    // clump: move particle 0's neighbour to half a spacing from it
+    let i = s.fluid.len() / 2 + 20;
+    let (xi, yi) = (s.fluid.x[i], s.fluid.y[i]);
+    let j = (0..s.fluid.len()).find(|&j| (s.fluid.x[j] - xi - s.dx).abs() < 1e-9 && (s.fluid.y[j] - yi).abs() < 1e-9).unwrap();
+    s.fluid.x[j] = xi + 0.5 * s.dx;
+    let d = shifts(&mut s, 1.0);
+    let gap0 = s.fluid.x[j] - s.fluid.x[i];
+    let gap1 = (s.fluid.x[j] + d[j][0]) - (s.fluid.x[i] + d[i][0]);
+    assert!(d[i][0] < 0.0 && d[j][0] > 0.0, "the pair must move apart: {:?} {:?}", d[i], d[j]);
+    assert!(gap1 > gap0, "gap {gap0} → {gap1}");
+    // the shift stays a small fraction of the spacing
+    assert!(d[i][0].abs() < 0.5 * s.dx);
+}
+
+#[test]
+fn free_surface_flags_the_edge_of_a_block_only() {
+    let mut s = block(false, "free_surface = true");
+    let mut sc = Scheme::new(&s);
+    sc.evaluate(&mut s, true).unwrap();
+    let (lo, hi) = (0.25, 0.75);
+    let dx = s.dx;
+    let mut missed = 0;
+    let mut wrong = 0;
+    for i in 0..s.fluid.len() {
+        let (x, y) = (s.fluid.x[i], s.fluid.y[i]);
+        let depth = (x - lo).min(hi - x).min(y - lo).min(hi - y);
+        if depth < 0.5 * dx + 1e-9 && !sc.surface[i] {
+            missed += 1;
+        }
+        if depth > 2.0 * s.kernel.h && sc.surface[i] {
+            wrong += 1;
+        }
+        // F_s: within 2h of the surface, and nothing deeper
+        if depth > 2.0 * s.kernel.h + dx {
+            assert!(!sc.fs_region[i], "F_s reaches ({x}, {y})");
+        }
+    }
+    assert_eq!(missed, 0, "outer-row particles not flagged");
+    assert_eq!(wrong, 0, "interior particles flagged as surface");
+}
