@@ -8,28 +8,44 @@ heated to 1000 K, water at 300 K):
     two_cylinders       cylinders at (1.5, 0.2) and (1.9, 0.2)
     cylinder_square     cylinder at (1.5, 0.2) + square of side 0.2 centred at (1.9, 0.2)
 
-Mesh: blockMesh only (no snappyHexMesh). The tank is cut into a background grid of
-rectangular blocks with uniform spacing h; every obstacle sits in a 0.4 m x 0.4 m tile
-(x_c +- 0.2, y in [0, 0.4]) that is meshed as an O-grid of four blocks from the tile edge
-to the obstacle surface, graded towards the body. Body-fitted cells give a clean wall
-normal for the heat flux k dT/dn and the viscous force, which a castellated/snapped mesh
-would not; the O-grid keeps the 0.1 m gap under the obstacles resolved with the same
-number of cells at every mesh. The resolution parameter is h (m). Mesh levels:
-coarse h = 1/50, medium h = 1/70, fine h = 1/100 (refinement ratio ~ sqrt(2); these h
-put grid lines on x = 1.0 m and y = 0.6 m, so the initial water column is exact).
+Mesh: Cartesian, built by OpenFOAM's own tools from a script with one resolution parameter h
+(the background spacing): blockMesh (uniform h over the tank, one cell thick, `empty` front and
+back), two levels of 2D split-hex refinement (refineMesh in x and y only) in boxes around the
+obstacles (h/2, then h/4 within 0.07 m of them), and the obstacles cut out with topoSet +
+subsetMesh (cells whose centre lies inside are removed; the exposed faces form the wall patch
+body<b>). The bodies are therefore staircases of cells of size h/4. Levels: coarse h = 1/40,
+medium 1/60, fine 1/80 (h/4 = 6.25, 4.17, 3.13 mm; D/(h/4) = 32, 48, 64); `smoke` h = 1/20 for
+the smoke test. These h put grid lines on x = 1.0 m and y = 0.6 m, so the initial column is
+exact.
+Why not body-fitted: an O-grid blockMesh (and snappyHexMesh-type snapping, which produces the
+same kind of skewed cells) was tried first. interFoam (v1912) diverged within a few dozen
+time steps on it, even for water at rest with a flat free surface and even for water alone;
+velocities grew from round-off at the skewed O-grid corner cells, and the same happened on a
+plain sheared two-block tank (26 deg non-orthogonality), whereas icoFoam and pimpleFoam ran
+stably on the same O-grid (they use grad(p) for the velocity correction, interFoam
+reconstructs it from the face fluxes; this is the likely cause, not proven). The Cartesian
+split-hex mesh has no non-orthogonality apart from the refinement interfaces and runs stably.
+Cost of the choice: a staircase body (forces and heat flux converge at first order in h/4).
 
-Temperature: the scalarTransport function object in `phase` mode transports the
-dimensionless heat content per unit volume  e = alpha_water * theta,  theta = (T - 300)/700,
-with the *mixture* volume flux phi (phasePhiCompressed phi) and diffusivity
-kappa = nu/Pr = 6.667e-4 m^2/s switched on only in cells with alpha > 0.99 (this mask is
-built into the function object). e is conserved exactly by the discretisation; the only
-source is the diffusive flux through the heated bodies, where the boundary condition is
-Dirichlet (theta = 1) on faces whose cell holds water (alpha > 0.99, same mask as the
-diffusivity) and adiabatic elsewhere (exprMixed). Limits: T does not feed back on the
-flow (as in the SPH model); e is advected by the mixture flux without interface
-compression, so it can smear by a cell or two across the interface; diffusion is off in
-interface cells (0 < alpha <= 0.99). The heat found in cells with alpha < 0.5 is measured
-and reported, as is the heat balance.
+Temperature (passive, as in the SPH model): theta = (T - 300)/700 is carried by the
+scalarTransport function object in its mass-flux form, d(rho theta)/dt + div(rhoPhi theta) =
+div(D grad theta), with interFoam's mass flux rhoPhi (built from the MULES, interface-compressed
+water flux) and D = rho_water kappa = 0.6667 kg/(m s), kappa = nu/Pr = 6.667e-4 m^2/s. The
+energy equation of two phases with equal c_p: heat moves with the water mass, and the air,
+1000 times less dense, can hold only a negligible share of it (measured: `heat_air_phase`).
+On each heated body the boundary condition (exprMixed) is theta = 1 on faces whose cell holds
+water (alpha > 0.99) and adiabatic elsewhere, so heat enters only where water touches the
+body. Limits: D is the same in both phases, so heat also conducts through air (an air film
+between two water bodies conducts like water, and the air near the free surface takes the
+water temperature, at 1/1000 of the heat capacity); interface cells carry their mixture.
+Two other routes run alongside in every case, as a measured cross-check of the choice:
+(A) e = alpha theta transported with the mixture flux phi (`alphaTheta`, phase mode:
+diffusion only where alpha > 0.99): conservative, but e is not compressed with the interface
+and smears into the air (a quarter of the heat sat in cells with alpha < 0.5 at the smoke
+mesh); (B) theta transported with the water flux alphaPhi0.water (`theta`, the function
+object's phase mode as designed): no heat in the air, but d(theta)/dt lacks the factor alpha,
+so heat is destroyed in cells the water leaves (-22 % heat balance at the smoke mesh).
+metrics.json carries the heat balance of all three.
 """
 import argparse
 import math
@@ -52,7 +68,6 @@ NU_A = 1.48e-5
 SPAN = 1.0                              # mesh thickness in z (m): integrals are per metre
 TANK = (3.0, 2.0)
 COLUMN = (1.0, 0.6)
-TILE = 0.3                              # obstacle tile side (tile centred on the body)
 R_CYL = 0.1
 HALF_SQ = 0.1
 
@@ -233,6 +248,95 @@ def controls(scene, nbody, max_co):
         executeControl  timeStep;
         writeControl    writeTime;
     }
+    heatPhase
+    {
+        // temperature excess theta = (T-300)/700 carried by the water flux (alphaPhi0.water)
+        type            scalarTransport;
+        libs            (solverFunctionObjects);
+        field           theta;
+        phase           alpha.water;        // diffusivity only where alpha > 0.99
+        phasePhiCompressed alphaPhi0.water; // MULES water volume flux
+        D               %.10g;
+        bounded01       false;
+        resetOnStartUp  false;
+        nCorr           0;
+        executeControl  timeStep;
+        writeControl    writeTime;
+    }
+    heatMass
+    {
+        // theta carried by the mass flux rhoPhi: rho-weighted, conservative (int rho theta)
+        type            scalarTransport;
+        libs            (solverFunctionObjects);
+        field           thetaM;
+        phi             rhoPhi;
+        rho             rho;
+        D               %.10g;             // rho_water kappa (kg/(m s)), everywhere
+        bounded01       false;
+        resetOnStartUp  false;
+        nCorr           0;
+        executeControl  timeStep;
+        writeControl    writeTime;
+    }
+    gradThetaM
+    {
+        type            grad;
+        libs            (fieldFunctionObjects);
+        field           thetaM;
+        result          gradThetaM;
+        executeControl  timeStep;
+        writeControl    none;
+        log             false;
+    }
+    heatMassIntegrals
+    {
+        type            volFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      all;
+        operation       weightedVolIntegrate;
+        weightField     rho;
+        fields          (thetaM);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+    heatMassWater
+    {
+        type            volFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      all;
+        operation       weightedVolIntegrate;
+        weightField     alpha.water;
+        fields          (thetaM);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+    gradTheta
+    {
+        type            grad;
+        libs            (fieldFunctionObjects);
+        field           theta;
+        result          gradTheta;
+        executeControl  timeStep;
+        writeControl    none;
+        log             false;
+    }
+    heatPhaseIntegrals
+    {
+        type            volFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      all;
+        operation       weightedVolIntegrate;
+        weightField     alpha.water;
+        fields          (theta);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
     gradAlphaTheta
     {
         type            grad;
@@ -268,7 +372,7 @@ def controls(scene, nbody, max_co):
         writeControl    timeStep;
         log             false;
     }
-""" % KAPPA)
+""" % (KAPPA, KAPPA, RHO_W * KAPPA))
     for b in range(nbody):
         fo.append("""    heatFlux%(b)d
     {
@@ -279,6 +383,32 @@ def controls(scene, nbody, max_co):
         name            body%(b)d;
         operation       areaNormalIntegrate;
         fields          (gradAlphaTheta);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+    heatFluxMass%(b)d
+    {
+        type            surfaceFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      patch;
+        name            body%(b)d;
+        operation       areaNormalIntegrate;
+        fields          (gradThetaM);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+    heatFluxPhase%(b)d
+    {
+        type            surfaceFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      patch;
+        name            body%(b)d;
+        operation       areaNormalIntegrate;
+        fields          (gradTheta);
         writeFields     false;
         executeControl  timeStep;
         writeControl    timeStep;
@@ -360,6 +490,8 @@ divSchemes
     div(phi,alpha)          Gauss vanLeer;
     div(phirb,alpha)        Gauss linear;
     div(phi,alphaTheta)     Gauss limitedLinear01 1;
+    div(phi,theta)          Gauss limitedLinear01 1;
+    div(phi,thetaM)         Gauss limitedLinear01 1;
     div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
 }
 laplacianSchemes { default Gauss linear corrected; }
@@ -408,7 +540,7 @@ solvers
         tolerance       1e-6;
         relTol          0;
     }
-    alphaTheta
+    "(alphaTheta|theta|thetaM)"
     {
         solver          PBiCGStab;
         preconditioner  DILU;
@@ -470,6 +602,12 @@ sigma 0;
                'gradientExpr "0";', 'fractionExpr "pos(alpha.water - 0.99)";']
     write(os.path.join(case_dir, "0.orig/alphaTheta"), field_file(
         scene, h, "volScalarField", "alphaTheta", "[0 0 0 0 0 0 0]", "uniform 0",
+        [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
+    write(os.path.join(case_dir, "0.orig/theta"), field_file(
+        scene, h, "volScalarField", "theta", "[0 0 0 0 0 0 0]", "uniform 0",
+        [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
+    write(os.path.join(case_dir, "0.orig/thetaM"), field_file(
+        scene, h, "volScalarField", "thetaM", "[0 0 0 0 0 0 0]", "uniform 0",
         [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
     info = {"scene": scene, "h": h, "h_body": h / 4, "max_co": max_co, "cells_estimate": m.cells_estimate(),
             "n_bodies": nbody, "refine_boxes": m.boxes(), "t_end": t_end}

@@ -8,14 +8,17 @@ forces on each body, int grad(e).n dA over each body, int e dV, int alpha dV), t
 directories (alpha.water, alphaTheta, written about every 0.02 s and exactly at the paper's t*),
 cell centres and volumes (0/C, 0/V), the mesh (owner, neighbour) and log.interFoam.
 
-Definitions (SPEC §5 column names; per metre of span):
-  e = alpha.water * theta, theta = (T - 300)/700 (the transported field alphaTheta)
-  heat_content(t) = rho c_p 700 int e dA                   (J/m)   = int rho c_p (T-300) alpha dA
-  q_b(t)          = rho c_p kappa 700 int_body b grad(e).n dA (W/m), n out of the fluid; the
-                    boundary condition makes this the flux through faces whose cell holds water
-  t_mean          = 300 + 700 int e dA / int alpha dA       (K, water)
-  t_max           = max over cells with alpha >= 0.5 of 300 + 700 e/alpha
-  heat_air        = rho c_p 700 int_{alpha < 0.5} e dA       (heat found in air cells)
+Definitions (SPEC §5 column names; per metre of span; theta = (T - 300)/700 is the
+transported field thetaM, carried by the mass flux, see dam_break_case.py):
+  heat_content(t) = rho_w c_p 700 int alpha theta dA        (J/m)   = int rho c_p (T-300) alpha dA
+  heat_total(t)   = c_p 700 int rho theta dA                 (J/m)   water + air: conserved
+  heat_air_phase  = heat_total - heat_content                 the share carried by the air phase
+  heat_air        = c_p 700 int_{alpha < 0.5} rho theta dA    all heat found in cells with
+                    alpha < 0.5 (the water of interface cells and the air)
+  q_b(t)          = c_p 700 rho_w kappa int_body b grad(theta).n dA (W/m), n out of the fluid;
+                    the boundary condition makes this the flux through faces whose cell holds water
+  t_mean          = 300 + 700 int alpha theta dA / int alpha dA   (K, water)
+  t_max           = max over cells with alpha >= 0.5 of 300 + 700 theta
   front_x         = surge front: the largest x_c + (alpha_c - 0.5) dx_c over cells with
                     alpha_c >= 0.5 and centre y_c <= FRONT_BAND (0.05 m, half the gap under the
                     obstacles), dx_c the cell width; the SPH twin is max x over fluid particles
@@ -23,7 +26,8 @@ Definitions (SPEC §5 column names; per metre of span):
   free surface    = alpha = 0.5 points, linearly interpolated on every face between two cells
                     whose alpha lie on either side of 0.5 (an unordered point cloud).
 Heat balance: heat_content(t_end) - heat_content(0) against int_0^t_end sum_b q_b dt
-(trapezoidal rule over the time steps; the rectangle rule of the implicit step is also given).
+(trapezoidal rule over the time steps; the rectangle rule of the implicit step is also given);
+the same for heat_total, and for the two cross-check routes A (alphaTheta) and B (theta).
 """
 import argparse
 import csv
@@ -174,19 +178,18 @@ def surface_points(mesh, alpha, level=0.5):
     return pts
 
 
-def field_stats(mesh, alpha, e):
-    water = heat = air_heat = 0.0
+def field_stats(mesh, alpha, theta):
+    water = air_heat = 0.0
     tmax = dbc.T_REF
+    ra, rw = dbc.RHO_A, dbc.RHO_W
     for i in range(mesh.n):
-        a, v, ei = alpha[i], mesh.V[i], e[i]
+        a, v, t = alpha[i], mesh.V[i], theta[i]
         water += a * v
-        heat += ei * v
         if a < 0.5:
-            air_heat += ei * v
-        elif ei > 0.0:
-            tmax = max(tmax, dbc.T_REF + DT_SCALE * ei / a)
-    return {"water_area": water / dbc.SPAN, "heat_fields": heat * HEAT_SCALE,
-            "heat_air": air_heat * HEAT_SCALE, "t_max": tmax}
+            air_heat += (rw * a + ra * (1.0 - a)) * t * v
+        else:
+            tmax = max(tmax, dbc.T_REF + DT_SCALE * t)
+    return {"water_area": water / dbc.SPAN, "heat_air": air_heat * HEAT_SCALE / rw, "t_max": tmax}
 
 
 # ---------------------------------------------------------------------------- extraction
@@ -232,36 +235,50 @@ def interp_rows(rows, t):
     return [a + w * (b - a) for a, b in zip(v0, v1)]
 
 
-def step_series(case_dir, nbody):
-    """Per-time-step observables from the function objects: list of dicts."""
-    heat = read_fo_dat(case_dir, "heatIntegrals")          # int e dV, int alpha dV
-    forces = [read_fo_dat(case_dir, "forces%d" % b) for b in range(nbody)]
-    fluxes = [read_fo_dat(case_dir, "heatFlux%d" % b) for b in range(nbody)]
+def _by_time(rows):
+    return dict((round(t, 12), v) for t, v in rows)
+
+
+def step_series(case_dir, nbody, route="mass"):
+    """Per-time-step observables from the function objects: list of dicts.
+    route: "mass" (thetaM, the reference), "A" (alphaTheta), "B" (theta)."""
+    vol = _by_time(read_fo_dat(case_dir, "heatIntegrals"))     # int alphaTheta dV, int alpha dV
+    if route == "mass":
+        hw = _by_time(read_fo_dat(case_dir, "heatMassWater"))  # int alpha thetaM dV
+        ht = _by_time(read_fo_dat(case_dir, "heatMassIntegrals"))  # int rho thetaM dV
+        qn = "heatFluxMass%d"
+    elif route == "A":
+        hw = dict((k, [v[0]]) for k, v in vol.items())
+        ht = hw
+        qn = "heatFlux%d"
+    else:
+        hw = _by_time(read_fo_dat(case_dir, "heatPhaseIntegrals"))
+        ht = hw
+        qn = "heatFluxPhase%d"
+    fi = [_by_time(read_fo_dat(case_dir, "forces%d" % b)) for b in range(nbody)]
+    qi = [_by_time(read_fo_dat(case_dir, qn % b)) for b in range(nbody)]
     out = []
-    fi = [dict((round(t, 12), v) for t, v in f) for f in forces]
-    qi = [dict((round(t, 12), v) for t, v in q) for q in fluxes]
-    for t, (ie, ia) in heat:
-        key = round(t, 12)
-        row = {"t": t, "t_star": dbc.tstar_of_t(t)}
-        ok = True
-        for b in range(nbody):
-            if key not in fi[b] or key not in qi[b]:
-                ok = False
-                break
-            fv = fi[b][key]
-            row["fx_%d" % b] = fv[0] / dbc.SPAN
-            row["fy_%d" % b] = fv[1] / dbc.SPAN
-            row["q_%d" % b] = qi[b][key][0] * FLUX_SCALE
-        if not ok:
+    for key in sorted(hw):
+        if key not in vol or key not in ht or any(key not in f for f in fi) \
+                or any(key not in q for q in qi):
             continue
-        row["heat_content"] = ie * HEAT_SCALE
-        row["t_mean"] = dbc.T_REF + DT_SCALE * ie / ia if ia > 0 else dbc.T_REF
+        ia = vol[key][1]
+        row = {"t": key, "t_star": dbc.tstar_of_t(key)}
+        for b in range(nbody):
+            row["fx_%d" % b] = fi[b][key][0] / dbc.SPAN
+            row["fy_%d" % b] = fi[b][key][1] / dbc.SPAN
+            row["q_%d" % b] = qi[b][key][0] * FLUX_SCALE
+        row["heat_content"] = hw[key][0] * HEAT_SCALE
+        row["heat_total"] = (ht[key][0] * HEAT_SCALE / dbc.RHO_W if route == "mass"
+                             else row["heat_content"])
+        row["heat_air_phase"] = row["heat_total"] - row["heat_content"]
+        row["t_mean"] = dbc.T_REF + DT_SCALE * hw[key][0] / ia if ia > 0 else dbc.T_REF
         row["water_area"] = ia / dbc.SPAN
         out.append(row)
     return out
 
 
-def heat_balance(steps, nbody, t0=0.0):
+def heat_balance(steps, nbody, t0=0.0, key="heat_content"):
     """Gained heat vs time integral of sum q_b (trapezoid and right-rectangle rules)."""
     trap = rect = 0.0
     prev_t, prev_q = t0, 0.0
@@ -271,7 +288,7 @@ def heat_balance(steps, nbody, t0=0.0):
         trap += 0.5 * (q + prev_q) * dt
         rect += q * dt
         prev_t, prev_q = r["t"], q
-    gained = steps[-1]["heat_content"] - 0.0 if steps else 0.0
+    gained = steps[-1][key] - 0.0 if steps else 0.0
     return gained, trap, rect
 
 
@@ -298,19 +315,20 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
              ["q_%d" % b for b in range(nbody)])
     force_cols = [c for b in range(nbody) for c in ("fx_%d" % b, "fy_%d" % b)]
     cols = (["t", "t_star", "front_x"] + force_cols + bcols[2]
-            + ["heat_content", "t_mean", "t_max", "heat_air", "water_area"])
+            + ["heat_content", "t_mean", "t_max", "heat_total", "heat_air_phase", "heat_air",
+               "water_area"])
 
     rows = []
     surfaces = {}
     snaps = dict((d, ts) for ts, _, d in snapshot_dirs(case_dir, scene))
     for t, d in time_dirs(case_dir):
         alpha = read_field(os.path.join(case_dir, d, "alpha.water"), m.n)
-        ef = os.path.join(case_dir, d, "alphaTheta")
+        ef = os.path.join(case_dir, d, "thetaM")
         e = read_field(ef, m.n) if os.path.isfile(ef) else [0.0] * m.n
         st = field_stats(m, alpha, e)
         vals = dict(zip(keys, interp_rows(step_rows, t)))
         row = {"t": t, "t_star": dbc.tstar_of_t(t), "front_x": front_x(m, alpha)}
-        for c in force_cols + bcols[2] + ["heat_content", "t_mean"]:
+        for c in force_cols + bcols[2] + ["heat_content", "t_mean", "heat_total", "heat_air_phase"]:
             row[c] = vals[c] if t > 0 else 0.0
         if t == 0:
             row["t_mean"] = dbc.T_REF
@@ -329,7 +347,8 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
     for c in bcols[0] + bcols[2]:
         i_max = max(range(len(steps)), key=lambda i: abs(steps[i][c]))
         keep.add(i_max)
-    step_cols = ["t", "t_star"] + force_cols + bcols[2] + ["heat_content", "t_mean", "water_area"]
+    step_cols = (["t", "t_star"] + force_cols + bcols[2]
+                 + ["heat_content", "t_mean", "heat_total", "heat_air_phase", "water_area"])
     write_csv(os.path.join(res_dir, "series_steps.csv"), step_cols,
               [steps[i] for i in sorted(keep)])
 
@@ -341,8 +360,20 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
                 w.writerow(["%.6g" % x, "%.6g" % y])
 
     gained, trap, rect = heat_balance(steps, nbody)
+    gained_tot, trap_tot, _ = heat_balance(steps, nbody, key="heat_total")
     exe, clock, nsteps = execution_times(case_dir)
     t_end = steps[-1]["t"]
+    routes = {}
+    for route, label in (("A", "alphaTheta: e = alpha theta, mixture flux phi, phase mode"),
+                         ("B", "theta: water flux alphaPhi0.water, phase mode")):
+        try:
+            rs = step_series(case_dir, nbody, route)
+        except (OSError, IndexError, KeyError):
+            rs = []
+        if rs:
+            g, tq, _ = heat_balance(rs, nbody)
+            routes[route] = {"what": label, "heat_gained_J_per_m": g, "heat_in_J_per_m": tq,
+                             "heat_balance_error": (g - tq) / tq if tq else None}
     metrics = {
         "case": case, "scene": scene, "mesh": mesh_name, "h": info.get("h"),
         "h_body": info.get("h_body"), "cells": m.n,
@@ -350,14 +381,22 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
         "t_end": t_end, "t_star_end": dbc.tstar_of_t(t_end),
         "solver": "interFoam (OpenFOAM v1912), laminar, PISO 3 correctors, MULES, "
                   "maxCo = maxAlphaCo = %s" % info.get("max_co", 0.5),
-        "temperature": "scalarTransport (phase alpha.water, mixture flux phi) of e = alpha*theta",
+        "temperature": "scalarTransport of theta = (T-300)/700 with the mass flux rhoPhi, "
+                       "D = rho_w kappa; heated-body faces Dirichlet only where alpha > 0.99",
         "heat_gained_J_per_m": gained,
         "heat_in_through_bodies_J_per_m": trap,
         "heat_in_through_bodies_rect_J_per_m": rect,
         "heat_balance_error": (gained - trap) / trap if trap else None,
         "heat_balance_error_rect": (gained - rect) / rect if rect else None,
-        "heat_air_max_fraction": max((r["heat_air"] / r["heat_content"] for r in rows
-                                      if r["heat_content"] > 0), default=0.0),
+        "heat_balance_error_total": (gained_tot - trap_tot) / trap_tot if trap_tot else None,
+        "heat_air_phase_fraction_end": (steps[-1]["heat_air_phase"] / steps[-1]["heat_total"]
+                                        if steps[-1]["heat_total"] else 0.0),
+        "heat_air_phase_max_fraction": max((r["heat_air_phase"] / r["heat_total"] for r in steps
+                                            if r["heat_total"] > 0.01 * max(1e-30, steps[-1]["heat_total"])),
+                                           default=0.0),
+        "heat_air_max_fraction": max((r["heat_air"] / r["heat_total"] for r in rows
+                                      if r["heat_total"] > 0), default=0.0),
+        "temperature_routes": routes,
         "water_area_change": (steps[-1]["water_area"] - steps[0]["water_area"])
                              / steps[0]["water_area"],
         "front_band_m": FRONT_BAND,

@@ -25,7 +25,7 @@ for case in dam_break_cylinder dam_break_two_cylinders dam_break_cylinder_square
     for f in series.csv series_steps.csv metrics.json free_surface_tstar_2.43.csv; do
         [ -s "$res/$f" ] || { echo "dam-break smoke: FAIL, $case: $res/$f missing or empty"; exit 1; }
     done
-    ls "$work"/VTK/*.vtk >/dev/null 2>&1 || ls "$work"/VTK/*/*.vtk >/dev/null 2>&1 || \
+    ls "$work"/VTK/*/internal.vtu >/dev/null 2>&1 || \
         { echo "dam-break smoke: FAIL, $case: no VTK output in $work/VTK"; exit 1; }
     python3 - "$res" "$case" <<'PY'
 import csv, json, math, sys
@@ -45,7 +45,8 @@ assert h > 0, "no heat entered the water"
 assert 300 < float(rows[-1]["t_mean"]) < float(rows[-1]["t_max"]) <= 1000.5, "t_mean/t_max"
 e = m["heat_balance_error"]
 assert e is not None and abs(e) < 0.05, ("heat balance", e)
-assert m["heat_air_max_fraction"] < 0.05, ("heat in air", m["heat_air_max_fraction"])
+assert m["heat_air_phase_max_fraction"] < 0.02, ("heat in the air phase", m["heat_air_phase_max_fraction"])
+assert abs(m["heat_balance_error_total"]) < 0.02, ("total heat balance", m["heat_balance_error_total"])
 surf = list(csv.DictReader(open(res + "/free_surface_tstar_2.43.csv")))
 assert len(surf) > 20, "free surface contour"
 print("dam-break smoke: %s cells %d, ExecutionTime %.1f s, front %.3f m, heat %.3g J/m, "

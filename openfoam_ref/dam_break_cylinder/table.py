@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""Markdown results table of the dam-break references (standard library only).
+
+    python3 openfoam_ref/dam_break_cylinder/table.py [RESULTS_ROOT]
+
+One row per case and mesh found under RESULTS_ROOT (default openfoam_ref/results): cells,
+CPU time (OpenFOAM ExecutionTime, summed over the restarts), time steps, front_x at
+t* = 2.43 and 4.04, peak |fx| on each body (value and t*), time-mean heat flow q_b, heat
+balance error (trapezoidal; rectangle rule in brackets), the largest share of the heat found
+in air cells (alpha < 0.5), the change of the water area, and for each mesh after the first
+the relative change of front_x(2.43), peak fx_0 and mean q_0 from the previous mesh.
+"""
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CASES = ["dam_break_cylinder", "dam_break_two_cylinders", "dam_break_cylinder_square"]
+MESHES = ["coarse", "medium", "fine"]
+
+
+def _f(v, spec):
+    return "–" if v is None else format(v, spec)
+
+
+def rows(root):
+    out = []
+    for case in CASES:
+        prev = None
+        for mesh in MESHES:
+            p = os.path.join(root, case, mesh, "metrics.json")
+            if not os.path.isfile(p):
+                continue
+            m = json.load(open(p))
+            at = m.get("at_t_star", {})
+            nb = 1 if case == "dam_break_cylinder" else 2
+            cur = {"front": at.get("2.43", {}).get("front_x"), "fx": m.get("peak_fx_0"),
+                   "q": m.get("q_0_mean")}
+            change = []
+            for k in ("front", "fx", "q"):
+                if prev and prev.get(k) and cur.get(k) is not None:
+                    change.append("%+.1f %%" % (100 * (cur[k] - prev[k]) / abs(prev[k])))
+                else:
+                    change.append("–")
+            out.append("| %s | %s | %d | %s | %d | %.3g | %s | %s | %s | %s | %s | %s | %s |" % (
+                case.replace("dam_break_", ""), mesh, m["cells"],
+                _f(m.get("execution_time_s"), ".0f"), m.get("time_steps", 0),
+                m.get("t_star_end", 0),
+                " / ".join(_f(at.get(k, {}).get("front_x"), ".3f") for k in ("2.43", "4.04")),
+                " / ".join("%s (%.2f)" % (_f(m.get("peak_fx_%d" % b), ".0f"),
+                                          m.get("peak_fx_%d_t_star" % b, 0)) for b in range(nb)),
+                " / ".join(_f(m.get("q_%d_mean" % b) and m["q_%d_mean" % b] / 1e6, ".2f")
+                           for b in range(nb)),
+                "%s (%s)" % (_f(m.get("heat_balance_error") and 100 * m["heat_balance_error"], "+.2f"),
+                             _f(m.get("heat_balance_error_rect") and 100 * m["heat_balance_error_rect"],
+                                "+.2f")) + " %",
+                _f(100 * m.get("heat_air_max_fraction", 0), ".2f") + " %",
+                _f(100 * m.get("water_area_change", 0), "+.3f") + " %",
+                " / ".join(change)))
+            prev = cur
+    return out
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(HERE), "results")
+    print("| scene | mesh | cells | CPU s | steps | t* end | front x (m) at t* 2.43 / 4.04 | "
+          "peak fx_b N/m (t*) | mean q_b MW/m | heat balance (rect.) | max heat in air | "
+          "water area change | change from previous mesh: front 2.43 / peak fx_0 / mean q_0 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows(root):
+        print(r)
+
+
+if __name__ == "__main__":
+    main()
