@@ -50,6 +50,7 @@ G = 9.81
 L_WY = 0.6
 FRONT_BAND = 0.05
 T_STAR_TOL = 0.03
+FRONT_T_STARS = (0.5, 1.0, 1.5, 2.0)   # the surge reaches the right wall at t* ~ 2.4
 MESH_ORDER = ["smoke", "coarse", "medium", "fine"]
 OBSTACLES = {
     "dam_break_cylinder": [("cylinder", (1.5, 0.2))],
@@ -301,7 +302,7 @@ def compare(sph_dir: str, ref: Optional[str] = None, out: Optional[str] = None,
     # ---- front
     snaps = sorted(rdat["surfaces"]) or [2.43, 4.04, 5.82, 6.79]
     front = []
-    for ts in snaps:
+    for ts in sorted(set(FRONT_T_STARS) | set(snaps)):
         row = {"t_star": ts, "sph": _interp_at(sph_ts, ts, sph["front_x"]) if "front_x" in sph
                else math.nan}
         for name, d in refs:

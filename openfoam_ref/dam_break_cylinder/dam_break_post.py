@@ -43,6 +43,7 @@ sys.path.insert(0, HERE)
 import dam_break_case as dbc  # noqa: E402
 
 FRONT_BAND = 0.05
+FRONT_T_STARS = (0.5, 1.0, 1.5, 2.0)   # before the surge reaches the right wall (t* ~ 2.4)
 DT_SCALE = dbc.T_BODY - dbc.T_REF                       # 700 K
 HEAT_SCALE = dbc.RHO_W * dbc.CP_W * DT_SCALE / dbc.SPAN   # J/m per unit int e dV
 FLUX_SCALE = dbc.RHO_W * dbc.CP_W * dbc.KAPPA * DT_SCALE / dbc.SPAN
@@ -417,6 +418,14 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
                 snap["%.2f" % ts] = {"front_x": r["front_x"], "t_mean": r["t_mean"],
                                      "t_max": r["t_max"], "heat_content": r["heat_content"]}
     metrics["at_t_star"] = snap
+    fr = {}
+    for ts in FRONT_T_STARS:
+        for r0, r1 in zip(rows[:-1], rows[1:]):
+            if r0["t_star"] <= ts <= r1["t_star"]:
+                w = (ts - r0["t_star"]) / (r1["t_star"] - r0["t_star"])
+                fr["%.1f" % ts] = r0["front_x"] + w * (r1["front_x"] - r0["front_x"])
+                break
+    metrics["front_x_at_t_star"] = fr
     json.dump(metrics, open(os.path.join(res_dir, "metrics.json"), "w"), indent=1)
     return metrics
 

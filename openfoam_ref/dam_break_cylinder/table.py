@@ -5,10 +5,10 @@
 
 One row per case and mesh found under RESULTS_ROOT (default openfoam_ref/results): cells,
 CPU time (OpenFOAM ExecutionTime, summed over the restarts), time steps, front_x at
-t* = 2.43 and 4.04, peak |fx| on each body (value and t*), time-mean heat flow q_b, heat
-balance error (trapezoidal; rectangle rule in brackets), the largest share of the heat found
-in air cells (alpha < 0.5), the change of the water area, and for each mesh after the first
-the relative change of front_x(2.43), peak fx_0 and mean q_0 from the previous mesh.
+t* = 1.0, 1.5, 2.0 (the surge reaches the right wall at t* ~ 2.4), peak |fx| on each body (value and t*), time-mean heat flow q_b, heat
+balance error (trapezoidal; rectangle rule in brackets), the largest share of the heat
+carried by the air phase and held in cells with alpha < 0.5, the change of the water area, and for each mesh after the first
+the relative change of front_x(1.5), peak fx_0 and mean q_0 from the previous mesh.
 """
 import json
 import os
@@ -34,7 +34,8 @@ def rows(root):
             m = json.load(open(p))
             at = m.get("at_t_star", {})
             nb = 1 if case == "dam_break_cylinder" else 2
-            cur = {"front": at.get("2.43", {}).get("front_x"), "fx": m.get("peak_fx_0"),
+            fr = m.get("front_x_at_t_star", {})
+            cur = {"front": fr.get("1.5"), "fx": m.get("peak_fx_0"),
                    "q": m.get("q_0_mean")}
             change = []
             for k in ("front", "fx", "q"):
@@ -46,7 +47,7 @@ def rows(root):
                 case.replace("dam_break_", ""), mesh, m["cells"],
                 _f(m.get("execution_time_s"), ".0f"), m.get("time_steps", 0),
                 m.get("t_star_end", 0),
-                " / ".join(_f(at.get(k, {}).get("front_x"), ".3f") for k in ("2.43", "4.04")),
+                " / ".join(_f(fr.get(k), ".3f") for k in ("1.0", "1.5", "2.0")),
                 " / ".join("%s (%.2f)" % (_f(m.get("peak_fx_%d" % b), ".0f"),
                                           m.get("peak_fx_%d_t_star" % b, 0)) for b in range(nb)),
                 " / ".join(_f(m.get("q_%d_mean" % b) and m["q_%d_mean" % b] / 1e6, ".2f")
@@ -54,7 +55,8 @@ def rows(root):
                 "%s (%s)" % (_f(m.get("heat_balance_error") and 100 * m["heat_balance_error"], "+.2f"),
                              _f(m.get("heat_balance_error_rect") and 100 * m["heat_balance_error_rect"],
                                 "+.2f")) + " %",
-                _f(100 * m.get("heat_air_max_fraction", 0), ".2f") + " %",
+                _f(100 * m.get("heat_air_phase_max_fraction", 0), ".2f") + " % / "
+                + _f(100 * m.get("heat_air_max_fraction", 0), ".1f") + " %",
                 _f(100 * m.get("water_area_change", 0), "+.3f") + " %",
                 " / ".join(change)))
             prev = cur
@@ -63,9 +65,10 @@ def rows(root):
 
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(HERE), "results")
-    print("| scene | mesh | cells | CPU s | steps | t* end | front x (m) at t* 2.43 / 4.04 | "
-          "peak fx_b N/m (t*) | mean q_b MW/m | heat balance (rect.) | max heat in air | "
-          "water area change | change from previous mesh: front 2.43 / peak fx_0 / mean q_0 |")
+    print("| scene | mesh | cells | CPU s | steps | t* end | front x (m) at t* 1.0 / 1.5 / 2.0 | "
+          "peak fx_b N/m (t*) | mean q_b MW/m | heat balance (rect.) | max heat: air phase / "
+          "cells α<0.5 | "
+          "water area change | change from previous mesh: front 1.5 / peak fx_0 / mean q_0 |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows(root):
         print(r)
