@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Markdown results table of the dam-break references (standard library only).
 
-    python3 openfoam_ref/dam_break_cylinder/table.py [RESULTS_ROOT]
+    python3 openfoam_ref/dam_break_cylinder/table.py [RESULTS_ROOT] [--readme=openfoam_ref/README.md]
 
 One row per case and mesh found under RESULTS_ROOT (default openfoam_ref/results): cells,
 CPU time (OpenFOAM ExecutionTime, summed over the restarts), time steps, front_x at
@@ -63,14 +63,80 @@ def rows(root):
     return out
 
 
+def heat_rows(root):
+    out = []
+    for case in CASES:
+        for mesh in MESHES:
+            p = os.path.join(root, case, mesh, "metrics.json")
+            if not os.path.isfile(p):
+                continue
+            m = json.load(open(p))
+            r = m.get("temperature_routes", {})
+
+            def pc(v, spec="+.2f"):
+                return "–" if v is None else format(100 * v, spec) + " %"
+            out.append("| %s | %s | %.4g | %.4g | %s | %s | %s | %s | %s | %s |" % (
+                case.replace("dam_break_", ""), mesh, m["heat_gained_J_per_m"],
+                m["heat_in_through_bodies_J_per_m"], pc(m.get("heat_balance_error")),
+                pc(m.get("heat_balance_error_total")),
+                pc(m.get("heat_air_phase_max_fraction"), ".2f"),
+                pc(m.get("heat_air_max_fraction"), ".1f"),
+                pc(r.get("A", {}).get("heat_balance_error")),
+                pc(r.get("B", {}).get("heat_balance_error"))))
+    return out
+
+
+NOTES = """Columns: CPU s = OpenFOAM ExecutionTime summed over the restarts (the machine was
+shared, so it is inflated by contention); front x from `series.csv` (linear in time between
+field writes); peak fx_b = the largest |fx_b| over the run with its sign; mean q_b = time mean
+over the run; heat balance = (heat gained by the water − ∫ Σ q_b dt) / ∫ Σ q_b dt, trapezoidal
+over all time steps (rectangle rule of the implicit step in brackets); the water + air
+balance closes to a few 1e-4, and the difference between the two is the heat carried by the
+air phase. Cells with α < 0.5 hold much more: mostly the water of interface cells, whose
+share depends on the interface width in cells. Routes A and B are the two cross-check temperature routes
+of the same runs (see Temperature above).
+"""
+
+
+def readme(path, root):
+    text = open(path).read()
+    i = text.index("## Dam-break references")
+    j = text.index("### Results", i) + len("### Results")
+    k = text.find("\n## ", j)
+    tail = text[k:] if k >= 0 else "\n"
+    import io
+    import contextlib
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        print_tables(root)
+    open(path, "w").write(text[:j] + "\n\n" + buf.getvalue() + "\n" + NOTES + tail.lstrip("\n")
+                          if k < 0 else text[:j] + "\n\n" + buf.getvalue() + "\n" + NOTES + "\n" + tail.lstrip("\n"))
+
+
 def main():
-    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(HERE), "results")
+    args = [a for a in sys.argv[1:] if not a.startswith("--readme")]
+    root = args[0] if args else os.path.join(os.path.dirname(HERE), "results")
+    for a in sys.argv[1:]:
+        if a.startswith("--readme="):
+            readme(a.split("=", 1)[1], root)
+            return
+    print_tables(root)
+
+
+def print_tables(root):
     print("| scene | mesh | cells | CPU s | steps | t* end | front x (m) at t* 1.0 / 1.5 / 2.0 | "
           "peak fx_b N/m (t*) | mean q_b MW/m | heat balance (rect.) | max heat: air phase / "
           "cells α<0.5 | "
           "water area change | change from previous mesh: front 1.5 / peak fx_0 / mean q_0 |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows(root):
+        print(r)
+    print()
+    print("| scene | mesh | heat gained by the water (J/m) | ∫ Σq_b dt (J/m) | balance error "
+          "(water) | balance error (water + air) | max share in the air phase | "
+          "max share in cells α<0.5 | route A error | route B error |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in heat_rows(root):
         print(r)
 
 
