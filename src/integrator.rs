@@ -6,7 +6,6 @@
 //! Time-step limits (SPEC §1): acoustic `cfl h/(c0 + U_max)`, viscous `0.125 h²/ν`,
 //! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ`.
 
-use crate::neighbours::wrap_coordinate;
 use crate::scene::Scene;
 use crate::scheme::{shifting, Scheme};
 use rayon::prelude::*;
@@ -99,7 +98,7 @@ impl Integrator {
         if sc.terms.shifting {
             self.shift(s, sc);
         }
-        self.wrap_periodic(s);
+        s.wrap_periodic();
         s.step += 1;
         Ok(())
     }
@@ -150,14 +149,4 @@ impl Integrator {
         });
     }
 
-    fn wrap_periodic(&self, s: &mut Scene) {
-        let per = s.fluid_grid.period();
-        let lo = s.grid_lo;
-        if let Some(l) = per[0] {
-            s.fluid.x.par_iter_mut().for_each(|x| *x = wrap_coordinate(*x, lo[0], l));
-        }
-        if let Some(l) = per[1] {
-            s.fluid.y.par_iter_mut().for_each(|y| *y = wrap_coordinate(*y, lo[1], l));
-        }
-    }
 }

@@ -82,6 +82,12 @@ impl Schedule {
 
 /// Runs a case to `output.t_end`, writing into `opts.out`.
 pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
+    run_observed(case, opts, &mut |_, _| {})
+}
+
+/// As `run`, calling `observe(scene, scheme)` at every output time (after the row is written):
+/// validation tests compute their errors from the state itself.
+pub fn run_observed(case: &Case, opts: &RunOptions, observe: &mut dyn FnMut(&Scene, &Scheme)) -> Result<RunReport, String> {
     let mut scene = Scene::new(case)?;
     let mut scheme = Scheme::new(&scene);
     let mut integ = Integrator::default();
@@ -93,9 +99,10 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
     let g = case.material.gravity;
     let t_star_scale = case.output.t_star_length.map(|l| (g[0].hypot(g[1]) / l).sqrt());
     let tot0 = totals(&scene);
-    let e0 = tot0.kinetic_energy + tot0.potential_energy;
+    let e0 = tot0.kinetic_energy + tot0.potential_energy + tot0.elastic_energy;
     let mut max_rho_dev: f64 = 0.0;
     let mut max_energy_rise: f64 = f64::NEG_INFINITY;
+    let mut max_penetration: f64 = 0.0;
     let heat_cols = case.physics.heat;
     let start = Instant::now();
     let bar = progress_bar(opts.progress, t_end);
@@ -117,10 +124,11 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
                 failure = Some(e);
                 break;
             }
+            max_penetration = max_penetration.max(crate::diagnostics::wall_penetration(&scene).1);
             let tot = totals(&scene);
             let rho_dev = scene.fluid.rho.iter().map(|r| ((r - scene.eos.rho0) / scene.eos.rho0).abs()).fold(0.0, f64::max);
             max_rho_dev = max_rho_dev.max(rho_dev);
-            let e = tot.kinetic_energy + tot.potential_energy;
+            let e = tot.kinetic_energy + tot.potential_energy + tot.elastic_energy;
             max_energy_rise = max_energy_rise.max((e - e0) / e0.abs().max(f64::MIN_POSITIVE));
             let mut row: Vec<(&str, f64)> = vec![("t", t)];
             if let Some(s) = t_star_scale {
@@ -129,6 +137,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
             row.extend([
                 ("kinetic_energy", tot.kinetic_energy),
                 ("potential_energy", tot.potential_energy),
+                ("elastic_energy", tot.elastic_energy),
                 ("mass", tot.mass),
                 ("max_speed", tot.max_speed),
                 ("max_density_deviation", rho_dev),
@@ -149,6 +158,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
                 let fsf = case.physics.free_surface.then_some(&scheme.surface[..]);
                 out.write_frame(t, &FrameData { scene: &scene, free_surface: fsf }).map_err(|e| e.to_string())?;
             }
+            observe(&scene, &scheme);
         }
         if failure.is_some() || t >= t_end - 1e-12 * t_end.max(1.0) {
             break;
@@ -210,6 +220,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
             "mass_change_relative": (tot.mass - tot0.mass) / tot0.mass,
             "max_density_deviation": max_rho_dev,
             "max_mechanical_energy_rise_relative": max_energy_rise,
+            "max_wall_penetration_dx": max_penetration / scene.dx,
         },
     });
     if let Some(e) = &failure {

@@ -96,8 +96,10 @@ impl Scene {
         Ok(scene)
     }
 
-    /// Rebuilds the fluid grid; Err names a particle that left the domain.
+    /// Wraps periodic coordinates into the domain, then rebuilds the fluid grid; Err names a
+    /// particle that left the domain.
     pub fn rebuild_fluid_grid(&mut self) -> Result<(), String> {
+        self.wrap_periodic();
         self.fluid_grid.build(&self.fluid.x, &self.fluid.y).map_err(|e| format!("fluid particle {} left the domain at ({:.6}, {:.6})", e.index, e.x, e.y))
     }
 
@@ -106,6 +108,19 @@ impl Scene {
         self.rebuild_fluid_grid()?;
         self.fluid.permute(self.fluid_grid.cell_order());
         self.rebuild_fluid_grid()
+    }
+
+    /// Periodic images: coordinates back into `[lo, lo + L)`.
+    pub fn wrap_periodic(&mut self) {
+        use rayon::prelude::*;
+        let per = self.fluid_grid.period();
+        let lo = self.grid_lo;
+        if let Some(l) = per[0] {
+            self.fluid.x.par_iter_mut().for_each(|x| *x = crate::neighbours::wrap_coordinate(*x, lo[0], l));
+        }
+        if let Some(l) = per[1] {
+            self.fluid.y.par_iter_mut().for_each(|y| *y = crate::neighbours::wrap_coordinate(*y, lo[1], l));
+        }
     }
 
     /// Fluid volumes m/ρ into `out`.

@@ -29,6 +29,8 @@ pub struct Walls {
     pub depth: Vec<f64>,
     /// Free-surface flows: ghost pressure floored at the ambient 0 (no wall suction).
     pub no_suction: bool,
+    /// Particle spacing Δx.
+    pub spacing: f64,
 }
 
 /// What a generator returns per ghost: position, volume, inward normal, depth.
@@ -156,6 +158,7 @@ impl Walls {
             wall_temperature: heat.then(Vec::new),
             depth: vec![],
             no_suction: case.physics.free_surface,
+            spacing: dx,
         };
         let add = |w: &mut Walls, g: Ghost, body: i32, vel: [f64; 2], cond: WallCondition, tw: Option<f64>| {
             w.set.push(Particle {
@@ -215,10 +218,12 @@ impl Walls {
         let (wx, wy, wvx, wvy) = (&s.x, &s.y, &s.vx, &s.vy);
         let (nx, ny, slip) = (&self.nx, &self.ny, &self.free_slip);
         let twall = self.wall_temperature.as_deref();
+        let (depth, spacing) = (&self.depth, self.spacing);
         let mut tout = s.temperature.take();
         let r2max = k.support2();
         let update_one = |w: usize, p: &mut f64, rho: &mut f64, uvx: &mut f64, uvy: &mut f64, t: Option<&mut f64>| {
             let (mut sw, mut sp, mut srx, mut sry, mut swv, mut sux, mut suy, mut st) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            let (mut scx, mut scy) = (0.0, 0.0);
             near.visit(w, fx, fy, wx[w], wy[w], r2max, |f, dx, dy, r2| {
                 let wk = k.w(r2.sqrt());
                 sw += wk;
@@ -231,6 +236,8 @@ impl Walls {
                 suy += fvy[f] * wv;
                 if let Some(ft) = ft {
                     st += ft[f] * wv;
+                    scx -= dx * wv;
+                    scy -= dy * wv;
                 }
             });
             let (uw, vw) = (wvx[w], wvy[w]);
@@ -259,7 +266,18 @@ impl Walls {
             *rho = eos.density(*p);
             if let (Some(t), Some(tw)) = (t, twall) {
                 let tt = if swv > 0.0 { st / swv } else { tw[w] };
-                *t = if tw[w].is_nan() { tt } else if swv > 0.0 { 2.0 * tw[w] - tt } else { tw[w] };
+                *t = if tw[w].is_nan() {
+                    tt // adiabatic: T̃ (eq. 14), no normal gradient
+                } else if swv > 0.0 {
+                    // Dirichlet: linear extension through the wall. For a linear field T̃ is the
+                    // value at the Shepard centroid of the fluid seen by the ghost, at depth d̄ into
+                    // the fluid; the ghost at depth d_g takes T_w − (T̃ − T_w) d_g/d̄ (Morris et al.
+                    // 1997's distance ratio; 2T_w − T̃ assumes d̄ = d_g).
+                    let dbar = ((scx * nx[w] + scy * ny[w]) / swv - depth[w]).max(0.5 * spacing);
+                    tw[w] - (tt - tw[w]) * depth[w] / dbar
+                } else {
+                    tw[w]
+                };
             }
         };
         let it = (&mut s.p, &mut s.rho, &mut self.visc_vx, &mut self.visc_vy);
