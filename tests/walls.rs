@@ -1,7 +1,9 @@
 //! Snapshot tests that lock the wall interpolation (Adami, Hu & Adams 2012; SPEC §1 eqs. 13–14):
 //! the extrapolated ghost pressure of a hydrostatic column at a flat wall and around a
 //! cylinder (the sign check of eq. 13: wall pressure rises with depth), the no-slip ghost
-//! velocity `2u_w − ũ` and the Dirichlet ghost temperature `2T_w − T̃`. Scenes are built from
+//! velocity `2u_w − ũ` and the Dirichlet ghost temperature, the linear extension through the
+//! wall `T_w − (T̃ − T_w) d_g/d̄` (d_g the ghost's depth, d̄ that of the Shepard centroid of the
+//! fluid it sees), compared with the former `2T_w − T̃`. Scenes are built from
 //! case text with `Case::parse` and `Scene::new`, and the ghosts are updated with
 //! `Walls::update` exactly as `Scheme::evaluate` does.
 //!
@@ -243,7 +245,8 @@ fn hydrostatic_cylinder() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// No-slip velocity and Dirichlet temperature at a flat wall (eq. 14 with 2u_w − ũ, 2T_w − T̃)
+// No-slip velocity and Dirichlet temperature at a flat wall (eq. 14 with 2u_w − ũ and the
+// linear extension T_w − (T̃ − T_w) d_g/d̄)
 // ---------------------------------------------------------------------------------------------
 
 const U: f64 = 0.7;
@@ -294,41 +297,79 @@ interval = 0.1
     )
 }
 
-/// Shepard interpolation (fluid + ghosts) at the wall surface y = 0, at 20 points along it;
-/// returns the largest |value − target|.
-fn at_wall(s: &Scene, vol: &[f64], fluid_field: &[f64], ghost_field: &[f64], target: f64) -> f64 {
+/// Ghost volumes m/ρ.
+fn ghost_volumes(s: &Scene) -> Vec<f64> {
     let w = &s.walls.set;
-    let wvol: Vec<f64> = w.mass.iter().zip(&w.rho).map(|(m, r)| m / r).collect();
+    w.mass.iter().zip(&w.rho).map(|(m, r)| m / r).collect()
+}
+
+/// The 20 points along the wall surface y = 0 used below.
+fn wall_points() -> impl Iterator<Item = (f64, f64)> {
+    (0..20).map(|m| ((m as f64 + 0.3) / 20.0, 0.0))
+}
+
+/// Shepard interpolation (fluid + ghosts) at the points `pts`.
+fn interpolate(s: &Scene, vol: &[f64], fluid_field: &[f64], ghost_field: &[f64], pts: impl Iterator<Item = (f64, f64)>) -> Vec<f64> {
+    let w = &s.walls.set;
+    let wvol = ghost_volumes(s);
     let srcs = [
         Source { x: &s.fluid.x, y: &s.fluid.y, vol, grid: &s.fluid_grid },
         Source { x: &w.x, y: &w.y, vol: &wvol, grid: &s.wall_grid },
     ];
-    (0..20)
-        .map(|m| {
-            let x = (m as f64 + 0.3) / 20.0;
-            let v = operators::shepard(&s.kernel, x, 0.0, &srcs, &[fluid_field, ghost_field]).unwrap();
-            (v - target).abs()
-        })
-        .fold(0.0, f64::max)
+    pts.map(|(x, y)| operators::shepard(&s.kernel, x, y, &srcs, &[fluid_field, ghost_field]).unwrap()).collect()
 }
 
-/// Largest share, over the points of `at_wall`, of the Shepard weight held by ghosts that see no
+/// Shepard interpolation (fluid + ghosts) at the wall surface y = 0, at 20 points along it;
+/// returns the largest |value − target|.
+fn at_wall(s: &Scene, vol: &[f64], fluid_field: &[f64], ghost_field: &[f64], target: f64) -> f64 {
+    interpolate(s, vol, fluid_field, ghost_field, wall_points()).iter().map(|v| (v - target).abs()).fold(0.0, f64::max)
+}
+
+/// Share, at each point of `wall_points`, of the Shepard weight held by ghosts that see no
 /// fluid (the deepest layer, at depth 2h − Δx/2: its nearest fluid particle is exactly 2h away,
 /// where W = 0). Those ghosts keep the fallback of `Walls::update` (the wall's own velocity, T_w).
-fn unreached_share(s: &Scene, vol: &[f64]) -> f64 {
+fn unreached_shares(s: &Scene, vol: &[f64]) -> Vec<f64> {
     let w = &s.walls.set;
-    let wvol: Vec<f64> = w.mass.iter().zip(&w.rho).map(|(m, r)| m / r).collect();
+    let wvol = ghost_volumes(s);
     let unreached: Vec<f64> = (0..w.len()).map(|i| if fluid_neighbours(s, i) == 0 { wvol[i] } else { 0.0 }).collect();
     let all = [
         Source { x: &s.fluid.x, y: &s.fluid.y, vol, grid: &s.fluid_grid },
         Source { x: &w.x, y: &w.y, vol: &wvol, grid: &s.wall_grid },
     ];
     let un = [Source { x: &w.x, y: &w.y, vol: &unreached, grid: &s.wall_grid }];
-    (0..20)
-        .map(|m| {
-            let x = (m as f64 + 0.3) / 20.0;
-            operators::kernel_sum(&s.kernel, x, 0.0, &un) / operators::kernel_sum(&s.kernel, x, 0.0, &all)
-        })
+    wall_points().map(|(x, y)| operators::kernel_sum(&s.kernel, x, y, &un) / operators::kernel_sum(&s.kernel, x, y, &all)).collect()
+}
+
+/// Eq. 14 recomputed here, independently of `Walls::update`: the Shepard mean T̃ of `field` over
+/// the fluid seen by ghost w, and the depth into the fluid of the Shepard centroid r̄ of that
+/// fluid, d̄ = n·(r̄ − r_w) − d_g (before any floor). None when the ghost sees no fluid.
+fn ghost_shepard(s: &Scene, vol: &[f64], w: usize, field: &[f64]) -> Option<(f64, f64)> {
+    let g = &s.walls;
+    let (x, y, nx, ny) = (g.set.x[w], g.set.y[w], g.nx[w], g.ny[w]);
+    let (mut sw, mut st, mut sc) = (0.0, 0.0, 0.0);
+    s.fluid_grid.for_each_near(&s.fluid.x, &s.fluid.y, x, y, s.kernel.support2(), |j, dx, dy, r2| {
+        let wv = s.kernel.w(r2.sqrt()) * vol[j];
+        sw += wv;
+        st += field[j] * wv;
+        sc -= (dx * nx + dy * ny) * wv; // (r_j − r_w)·n
+    });
+    (sw > 0.0).then(|| (st / sw, sc / sw - g.depth[w]))
+}
+
+/// The ghost temperatures the rule replaced would give, `2T_w − T̃` (T_w where no fluid is
+/// seen), for comparison.
+fn old_rule_ghosts(s: &Scene, vol: &[f64], field: &[f64]) -> Vec<f64> {
+    let tw = s.walls.wall_temperature.as_ref().unwrap();
+    (0..s.walls.len()).map(|w| ghost_shepard(s, vol, w, field).map_or(tw[w], |(tt, _)| 2.0 * tw[w] - tt)).collect()
+}
+
+/// Largest |ghost T − (T_w − (T̃ − T_w) d_g / max(d̄, Δx/2))| over the ghosts that see fluid, with
+/// T̃ and d̄ from `ghost_shepard`: `Walls::update` applies the rule as stated.
+fn rule_deviation(s: &Scene, vol: &[f64], field: &[f64]) -> f64 {
+    let tw = s.walls.wall_temperature.as_ref().unwrap();
+    let wt = s.walls.set.temperature.as_ref().unwrap();
+    (0..s.walls.len())
+        .filter_map(|w| ghost_shepard(s, vol, w, field).map(|(tt, db)| (wt[w] - (tw[w] - (tt - tw[w]) * s.walls.depth[w] / db.max(0.5 * s.dx))).abs()))
         .fold(0.0, f64::max)
 }
 
@@ -342,16 +383,36 @@ fn unreached_share(s: &Scene, vol: &[f64]) -> f64 {
 /// around each ghost, which is G at the centroid of the fluid it sees, not G at the mirror point:
 /// the wall velocity is then off by a fixed fraction of G Δx (first order; the setup is
 /// self-similar at fixed h/Δx, so |u(0)|/(G Δx) is the same at every Δx).
-/// Dirichlet temperature: the same with T (ghost T = 2T_w − T̃): uniform T_f gives T_w at the
-/// wall to round-off; the linear profile T = T_w + G_T y has the same first-order error.
+///
+/// Dirichlet temperature, ghost T = T_w − (T̃ − T_w) d_g/d̄ (linear extension through the wall,
+/// d̄ the depth into the fluid of the Shepard centroid of the fluid seen by the ghost, floored
+/// at Δx/2). For the linear profile T = T_w + G_T y every ghost that sees fluid carries
+/// T_w − G_T d_g to round-off (asserted, column `ghost dev`). The floor: the third ghost layer
+/// (depth 2.5Δx) sees only the first fluid row, so its d̄ is Δx/2 exactly, on the floor but not
+/// below it (column `dbar on floor`: ghosts with d̄ within 1e-9 of Δx/2 / ghosts with d̄ below
+/// it; those below would be excluded from the exactness check — there are none). The wall value
+/// T(0) is then exact but for the unreached deepest layer, which keeps T_w instead of
+/// T_w − G_T (2h − Δx/2): at each wall point T(0) − T_w = share · G_T (2h − Δx/2) exactly
+/// (asserted), i.e. 3.5 · 2.4e-4 = 8.3e-4 G_T Δx, against 0.101 G_T Δx for the old rule
+/// 2T_w − T̃ on the same profile (recomputed here from T̃; it equals the shear error of the
+/// velocity, which uses the same formula; asserted). Both are first order (self-similar at
+/// fixed h/Δx); the new constant is ≈ 120 times smaller (asserted > 100).
+/// A step (uniform fluid at T_f next to the wall at T_w) is no linear field: there the rule
+/// extrapolates the zero gradient it sees and the wall value is off by a fixed 0.22 of the jump
+/// (the old rule gave T_w but for the unreached share). It is tabulated, not bounded; only the
+/// rule itself is checked there (`Walls::update` against T̃ and d̄ recomputed here).
 #[test]
 fn no_slip_and_dirichlet_flat_wall() {
     let grad = 2.0; // 1/s
     let grad_t = 100.0; // K/m
     let mut t = String::new();
-    writeln!(t, "1/dx  ghost u+U  unreached share  |u(0)|/U uniform  |u(0)|/(G dx) shear  order  |T(0)-Tw|/(Tf-Tw) uniform  |T(0)-Tw|/(GT dx) linear  order").unwrap();
-    let (mut pu, mut pt): (Option<f64>, Option<f64>) = (None, None);
-    let (mut eu, mut et) = (Vec::new(), Vec::new());
+    writeln!(t, "velocity (no-slip 2u_w - u~)").unwrap();
+    writeln!(t, "1/dx  ghost u+U  unreached share  |u(0)|/U uniform  |u(0)|/(G dx) shear  order").unwrap();
+    let mut tt = String::new();
+    writeln!(tt, "temperature, linear T = Tw + GT y (new: Tw - (T~-Tw) dg/dbar; old: 2Tw - T~), and a step").unwrap();
+    writeln!(tt, "1/dx  ghost dev [K]  dbar on floor  |T(0)-Tw|/(GT dx) new  order  old  order  old/new  step |T(0)-Tw|/(Tf-Tw)").unwrap();
+    let (mut pu, mut pn, mut po): (Option<f64>, Option<f64>, Option<f64>) = (None, None, None);
+    let (mut eu, mut en) = (Vec::new(), Vec::new());
     for n in [20usize, 40, 80] {
         let dx = 1.0 / n as f64;
         let text = flat_wall_text(dx);
@@ -364,9 +425,13 @@ fn no_slip_and_dirichlet_flat_wall() {
             }
         }
         assert!(ghost_dev < 1e-12, "no-slip ghost velocity is not −U: deviation {ghost_dev}");
-        let share = unreached_share(&s, &vol);
+        let shares = unreached_shares(&s, &vol);
+        let share = shares.iter().cloned().fold(0.0, f64::max);
         let u_uni = at_wall(&s, &vol, &s.fluid.vx, &s.walls.visc_vx, 0.0) / U;
-        let t_uni = at_wall(&s, &vol, s.fluid.temperature.as_ref().unwrap(), s.walls.set.temperature.as_ref().unwrap(), T_W) / (T_W - T_F).abs();
+        let ft = s.fluid.temperature.as_ref().unwrap();
+        let t_step = at_wall(&s, &vol, ft, s.walls.set.temperature.as_ref().unwrap(), T_W) / (T_W - T_F).abs();
+        let dev_step = rule_deviation(&s, &vol, ft);
+        assert!(dev_step < 1e-10, "step: ghost temperatures off the rule by {dev_step} K");
         // linear profiles
         let (s, vol) = scene_with_ghosts(&text, |s| {
             let temp = s.fluid.temperature.as_mut().unwrap();
@@ -375,40 +440,75 @@ fn no_slip_and_dirichlet_flat_wall() {
                 temp[i] = T_W + grad_t * s.fluid.y[i];
             }
         });
+        let ft = s.fluid.temperature.as_ref().unwrap();
+        let wt = s.walls.set.temperature.as_ref().unwrap();
+        let dev_lin = rule_deviation(&s, &vol, ft);
+        assert!(dev_lin < 1e-10, "linear T: ghost temperatures off the rule by {dev_lin} K");
+        // the ghosts: T_w − G_T d_g, exact
+        let (mut tdev, mut on_floor, mut below_floor, mut deep) = (0.0f64, 0usize, 0usize, 0.0f64);
+        for i in 0..s.walls.len() {
+            let Some((_, dbar)) = ghost_shepard(&s, &vol, i, ft) else {
+                deep = deep.max(s.walls.depth[i]);
+                continue;
+            };
+            if (dbar - 0.5 * dx).abs() < 1e-9 * dx {
+                on_floor += 1;
+            } else if dbar < 0.5 * dx {
+                below_floor += 1;
+                continue;
+            }
+            tdev = tdev.max((wt[i] - (T_W - grad_t * s.walls.depth[i])).abs());
+        }
+        assert!(tdev < 1e-10, "linear T: ghost off T_w − G_T d_g by {tdev} K");
+        assert_eq!(below_floor, 0, "ghosts with d̄ below Δx/2 at a flat wall");
+        assert!((deep - (s.kernel.support() - 0.5 * dx)).abs() < 1e-12, "unreached layer at depth {deep}");
+        // the wall value: T_w but for the unreached layer's share of G_T d_deep, at every point
+        let shares = unreached_shares(&s, &vol);
+        let tv = interpolate(&s, &vol, ft, wt, wall_points());
+        for (v, sh) in tv.iter().zip(&shares) {
+            let pred = sh * grad_t * deep;
+            assert!((v - T_W - pred).abs() < 1e-9 * grad_t * dx, "wall T − T_w = {} vs share · G_T d_deep = {pred}", v - T_W);
+        }
+        let t_new = tv.iter().map(|v| (v - T_W).abs()).fold(0.0, f64::max) / (grad_t * dx);
+        let old = old_rule_ghosts(&s, &vol, ft);
+        let t_old = at_wall(&s, &vol, ft, &old, T_W) / (grad_t * dx);
         let u_lin = at_wall(&s, &vol, &s.fluid.vx, &s.walls.visc_vx, 0.0) / (grad * dx);
-        let t_lin = at_wall(&s, &vol, s.fluid.temperature.as_ref().unwrap(), s.walls.set.temperature.as_ref().unwrap(), T_W) / (grad_t * dx);
         let ou = pu.map_or("-".to_string(), |p| format!("{:.2}", order(p, u_lin * dx)));
-        let ot = pt.map_or("-".to_string(), |p| format!("{:.2}", order(p, t_lin * dx)));
+        let on = pn.map_or("-".to_string(), |p| format!("{:.2}", order(p, t_new * dx)));
+        let oo = po.map_or("-".to_string(), |p| format!("{:.2}", order(p, t_old * dx)));
+        writeln!(t, "{n:>4}  {:>9}  {:>15}  {:>16}  {:>19.3}  {ou:>5}", e3(ghost_dev, 1e-12), e3(share, 1e-12), e3(u_uni, 1e-12), u_lin).unwrap();
         writeln!(
-            t,
-            "{n:>4}  {:>9}  {:>15}  {:>16}  {:>19.3}  {ou:>5}  {:>25}  {:>24.3}  {ot:>5}",
-            e3(ghost_dev, 1e-12),
-            e3(share, 1e-12),
-            e3(u_uni, 1e-12),
-            u_lin,
-            e3(t_uni, 1e-12),
-            t_lin
+            tt,
+            "{n:>4}  {:>13}  {:>13}  {:>22}  {on:>5}  {t_old:.3}  {oo:>5}  {:>7.0}  {:>25.3}",
+            e3(tdev, 1e-10),
+            format!("{on_floor}/{below_floor}"),
+            e3(t_new, 1e-12),
+            t_old / t_new,
+            t_step
         )
         .unwrap();
-                pu = Some(u_lin * dx);
-        pt = Some(t_lin * dx);
+        pu = Some(u_lin * dx);
+        pn = Some(t_new * dx);
+        po = Some(t_old * dx);
         eu.push(u_lin * dx);
-        et.push(t_lin * dx);
+        en.push(t_new * dx);
         // uniform fields: exact at the wall (to round-off) but for the share of the unreached
         // deepest layer, which is small (W(1.75h)/W(0) ≈ 2e-4)
         assert!(share < 1e-3, "unreached ghost share {share}");
         assert!((u_uni - share).abs() < 1e-12, "uniform flow: wall velocity {u_uni} U ≠ share {share}");
-        assert!((t_uni - share).abs() < 1e-12, "uniform temperature: wall value off by {t_uni} (T_f − T_w) ≠ share {share}");
         // linear fields: off by less than G h at the wall (h = 2Δx)
         assert!(u_lin < 2.0, "shear: |u(0)| = {u_lin} G Δx");
-        assert!(t_lin < 2.0, "linear T: |T(0) − T_w| = {t_lin} G_T Δx");
-        // the same Shepard weights build ũ and T̃: the normalised errors agree
-        assert!((u_lin - t_lin).abs() < 1e-9 * u_lin.max(1e-300) + 1e-12, "{u_lin} vs {t_lin}");
+        // the old rule is the no-slip formula: the same normalised error as the shear
+        assert!((u_lin - t_old).abs() < 1e-9 * u_lin, "old rule {t_old} vs shear {u_lin}");
+        // the new rule: the unreached share only (asserted pointwise above), far below the old
+        assert!(t_new < (s.kernel.support() / dx) * 1e-3, "linear T: |T(0) − T_w| = {t_new} G_T Δx");
+        assert!(t_old > 100.0 * t_new, "new rule not much better than the old: {t_new} vs {t_old}");
     }
-    for (w, v) in eu.windows(2).zip(et.windows(2)) {
+    for (w, v) in eu.windows(2).zip(en.windows(2)) {
         let (a, b) = (order(w[0], w[1]), order(v[0], v[1]));
         assert!((a - 1.0).abs() < 0.05 && (b - 1.0).abs() < 0.05, "first-order wall error expected: {a}, {b}");
     }
+    t.push_str(&tt);
     insta::assert_snapshot!("no_slip_and_dirichlet_flat_wall", t);
 }
 
@@ -416,26 +516,53 @@ fn no_slip_and_dirichlet_flat_wall() {
 // Dirichlet temperature on a heated cylinder
 // ---------------------------------------------------------------------------------------------
 
-/// A heated cylinder (D = 0.2, T_w = 330) in a periodic box of fluid at T_f = 300 (no gravity,
-/// `exclude_bodies = true`), Δx = D/10, D/20, D/40. The temperature interpolated (fluid + ghosts)
-/// at 360 points on the cylinder surface is compared with T_w; at each point it is
-/// `T_w + (T_f − T_w)(a − b)/(a + b)` with a, b the fluid and ghost Shepard weights.
-/// What the numbers show (not what one might expect): the error does NOT fall with Δx; it
-/// rises towards ≈ 0.13. The ghost rings give b ≈ ½ (→ ½ as h/R → 0, the curvature part does
-/// fall), but the fluid is a Cartesian lattice with the points closer than Δx/2 to the surface
-/// left out (`Scene::new`). Where the surface runs along a lattice row the first row sits at
-/// Δx/2 and a ≈ ½ (the flat-wall case above, exact); where it runs at a generic angle the kept
-/// points are spread uniformly beyond Δx/2, so the fluid effectively starts Δx/2 off the surface
-/// and a ≈ 0.39 at h = 2Δx. As R/Δx grows, more of the circle is "generic", and the error tends
-/// to that Δx-scale constant at fixed h/Δx. The ghost values themselves are exact
-/// (2T_w − T_f, asserted); the error is the initial fluid placement next to a curved body.
-/// Asserted as what is true: bounded by the loss of one fluid row (|error| < 1/3 of the jump)
-/// and a mean below 0.2.
+/// Steady radial conduction between r = R_i (at T_i) and r = R_o (at T_o).
+fn log_profile(r: f64, ri: f64, ro: f64, ti: f64, to: f64) -> f64 {
+    to + (ti - to) * (r / ro).ln() / (ri / ro).ln()
+}
+
+/// A heated cylinder (D = 0.2, R_i = 0.1, T_w = T_i = 330) in a periodic box [0, 1]² (no gravity,
+/// `exclude_bodies = true`), Δx = D/10, D/20, D/40, h = 2Δx. The fluid carries the steady
+/// conduction profile T(r) = T_o + (T_i − T_o) ln(r/R_o)/ln(R_i/R_o), R_o = 0.4, T_o = 300: a
+/// field that meets the Dirichlet wall (T(R_i) = T_w), with gradient G = (T_i − T_o)/(R_i
+/// ln(R_i/R_o)) = −216 K/m at the surface. All errors are in units of T_i − T_o.
+/// Columns: ghosts that see fluid (and those that do not, deep inside), the reached ghosts whose
+/// d̄ was below Δx/2 and floored; the largest |ghost − T(r_g)| (the exact profile continued
+/// inside, r_g < R_i) over the first ring and over every reached ghost, for the new rule and the
+/// old `2T_w − T̃` (recomputed here from T̃); `tangent dev`, the departure of the exact profile
+/// from its tangent at the deepest reached ghost depth (2h − 3Δx/2), which is what a linear
+/// extension leaves out; the temperature interpolated (fluid + ghosts) at 360 points on the
+/// surface, mean and max |T(R) − T_w|, new and old; `dn/dx`, mean and most negative normal offset
+/// (into the fluid, in Δx) of the Shepard centroid of fluid + ghosts at those points; `resid`, the
+/// largest |T(R) − (T_w + G dn)|; orders between resolutions.
+/// What the numbers show. Ghosts: the first ring is 20–50 times closer to the profile than with
+/// the old rule; over all reached ghosts the error falls at second order and is about the
+/// tangent deviation: it is the log profile's curvature. Surface: with ghosts that continue a
+/// linear field, the Shepard value at a surface point is the field at the centroid of fluid +
+/// ghosts, T_w + G dn; `resid` (curvature and the Shepard mean of a curved field) falls at about
+/// first order or better, and at D/Δx = 40 G dn is most of the error. The centroid offset is the
+/// known fluid placement: `Scene::new` leaves out lattice points closer than Δx/2 to the body, so
+/// where the surface runs at an angle to the lattice the fluid starts up to ≈ Δx/2 off it while
+/// the ghost rings start at the surface: the centroid is pulled into the body (dn < 0, and with
+/// G < 0 the surface value comes out above T_w). As R/Δx grows, more of the circle is at a generic
+/// angle and dn/Δx grows (−0.018 → −0.046 mean), so the surface error does NOT fall from D/Δx = 20
+/// to 40: it is G·dn, O(Δx) with a constant still growing at these resolutions. It stays 2–4 times
+/// below the old rule's and far below the |G| Δx/2 that a whole missing half-row would cost.
+/// Asserted: the rule as stated (`Walls::update` against T̃ and d̄ recomputed here, round-off);
+/// first-ring error below a tenth of the old rule's and falling, all-ghost error below the old
+/// rule's and falling at order > 1.8; surface mean and max below the old rule's; dn < 0 on
+/// average; max |T(R) − T_w| < |G| Δx/4 (the centroid moves by less than half the gap); `resid`
+/// falling at order > 1.
 #[test]
 fn dirichlet_cylinder() {
-    let (c, d, tw) = ([0.5, 0.5], 0.2, 330.0);
+    let (c, d) = ([0.5, 0.5], 0.2);
+    let (ri, ro, ti, to): (f64, f64, f64, f64) = (0.5 * d, 0.4, 330.0, 300.0);
+    let dt = ti - to;
+    let grad = (ti - to) / (ri * (ri / ro).ln());
     let mut t = String::new();
-    writeln!(t, "D/dx  mean|T(R)-Tw|/(Tw-Tf)  max|T(R)-Tw|/(Tw-Tf)").unwrap();
+    writeln!(t, "log profile, Ri = 0.1, Ro = 0.4, Ti = Tw = 330, To = 300; errors / (Ti - To)").unwrap();
+    writeln!(t, "D/dx  reached  unreached  floored | ghost ring1 new  old  order | ghost all new  old  order  tangent dev | surface mean new  order  max new  order | mean old  max old | dn/dx mean  max  resid  order").unwrap();
+    let mut rows: Vec<[f64; 8]> = Vec::new();
     for nd in [10usize, 20, 40] {
         let dx = d / nd as f64;
         let text = format!(
@@ -452,13 +579,13 @@ periodic = ["x", "y"]
 min = [0.0, 0.0]
 max = [1.0, 1.0]
 exclude_bodies = true
-temperature = {T_F}
+temperature = {to}
 
 [[body]]
 shape = "circle"
 center = [{cx}, {cy}]
 diameter = {d}
-temperature = {tw}
+temperature = {ti}
 
 [material]
 rho0 = 1.0
@@ -481,34 +608,116 @@ interval = 0.1
             cx = c[0],
             cy = c[1]
         );
-        let (s, vol) = scene_with_ghosts(&text, |_| {});
+        let (s, vol) = scene_with_ghosts(&text, |s| {
+            let temp = s.fluid.temperature.as_mut().unwrap();
+            for i in 0..s.fluid.x.len() {
+                temp[i] = log_profile((s.fluid.x[i] - c[0]).hypot(s.fluid.y[i] - c[1]), ri, ro, ti, to);
+            }
+        });
         let w = &s.walls.set;
         let wt = w.temperature.as_ref().unwrap();
-        // ghosts within reach of the fluid carry 2T_w − T̃ with T̃ = T_f (uniform fluid)
+        let ft = s.fluid.temperature.as_ref().unwrap();
+        let dev = rule_deviation(&s, &vol, ft);
+        assert!(dev < 1e-10, "cylinder ghosts off the rule by {dev} K");
+        let old = old_rule_ghosts(&s, &vol, ft);
+        let (mut reached, mut unreached, mut floored) = (0usize, 0usize, 0usize);
+        let (mut g1n, mut g1o, mut gan, mut gao, mut dreach) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
         for i in 0..w.len() {
-            if fluid_neighbours(&s, i) > 0 {
-                assert!((wt[i] - (2.0 * tw - T_F)).abs() < 1e-9, "ghost T {} ≠ 2T_w − T_f", wt[i]);
+            let Some((_, dbar)) = ghost_shepard(&s, &vol, i, ft) else {
+                unreached += 1;
+                continue;
+            };
+            reached += 1;
+            dreach = dreach.max(s.walls.depth[i]);
+            if dbar < 0.5 * dx {
+                floored += 1;
+            }
+            let exact = log_profile((w.x[i] - c[0]).hypot(w.y[i] - c[1]), ri, ro, ti, to);
+            let (en, eo) = ((wt[i] - exact).abs() / dt, (old[i] - exact).abs() / dt);
+            gan = gan.max(en);
+            gao = gao.max(eo);
+            if s.walls.depth[i] < dx {
+                g1n = g1n.max(en);
+                g1o = g1o.max(eo);
             }
         }
-        let wvol: Vec<f64> = w.mass.iter().zip(&w.rho).map(|(m, r)| m / r).collect();
-        let srcs = [
-            Source { x: &s.fluid.x, y: &s.fluid.y, vol: &vol, grid: &s.fluid_grid },
-            Source { x: &w.x, y: &w.y, vol: &wvol, grid: &s.wall_grid },
-        ];
-        let ft = s.fluid.temperature.as_ref().unwrap();
-        let errs: Vec<f64> = (0..360)
+        let pts: Vec<(f64, f64)> = (0..360)
             .map(|m| {
                 let a = 2.0 * PI * (m as f64 + 0.25) / 360.0;
-                let (x, y) = (c[0] + 0.5 * d * a.cos(), c[1] + 0.5 * d * a.sin());
-                let v = operators::shepard(&s.kernel, x, y, &srcs, &[ft, wt]).unwrap();
-                (v - tw).abs() / (tw - T_F)
+                (c[0] + ri * a.cos(), c[1] + ri * a.sin())
             })
             .collect();
-        let mean = errs.iter().sum::<f64>() / errs.len() as f64;
-        let max = errs.iter().cloned().fold(0.0, f64::max);
-        writeln!(t, "{nd:>4}  {:>24}  {:>23}", e3(mean, 1e-12), e3(max, 1e-12)).unwrap();
-        assert!(max < 1.0 / 3.0, "cylinder wall temperature error {max} (D/dx = {nd})");
-        assert!(mean < 0.2, "cylinder mean wall temperature error {mean} (D/dx = {nd})");
+        let stats = |v: &[f64]| {
+            let e: Vec<f64> = v.iter().map(|x| (x - ti).abs() / dt).collect();
+            (e.iter().sum::<f64>() / e.len() as f64, e.iter().cloned().fold(0.0, f64::max))
+        };
+        let tv = interpolate(&s, &vol, ft, wt, pts.iter().cloned());
+        let (mn, mx) = stats(&tv);
+        let (mo, xo) = stats(&interpolate(&s, &vol, ft, &old, pts.iter().cloned()));
+        // normal offset of the Shepard centroid of fluid + ghosts at each surface point, and what
+        // is left of the error once G·dn is taken off
+        let wvol = ghost_volumes(&s);
+        let (mut dsum, mut dmax, mut resid) = (0.0, 0.0f64, 0.0f64);
+        for (&(x, y), v) in pts.iter().zip(&tv) {
+            let (nx, ny) = ((x - c[0]) / ri, (y - c[1]) / ri);
+            let (mut sw, mut sn) = (0.0, 0.0);
+            let mut add = |px: &[f64], py: &[f64], pv: &[f64], grid| {
+                Source { x: px, y: py, vol: pv, grid }.for_each(&s.kernel, x, y, |j, dx, dy, r2| {
+                    let wv = s.kernel.w(r2.sqrt()) * pv[j];
+                    sw += wv;
+                    sn -= (dx * nx + dy * ny) * wv;
+                })
+            };
+            add(&s.fluid.x, &s.fluid.y, &vol, &s.fluid_grid);
+            add(&w.x, &w.y, &wvol, &s.wall_grid);
+            let dn = sn / sw;
+            resid = resid.max((v - (ti + grad * dn)).abs() / dt);
+            dsum += dn / dx;
+            dmax = if (dn / dx).abs() > dmax.abs() { dn / dx } else { dmax };
+        }
+        let dmean = dsum / pts.len() as f64;
+        // the exact profile's departure from its tangent at the deepest reached ghost depth
+        let curv = (log_profile(ri - dreach, ri, ro, ti, to) - (ti - grad * dreach)).abs() / dt;
+        rows.push([g1n, gan, mn, mx, mo, xo, resid, curv]);
+        let k = rows.len();
+        let o = |j: usize| if k > 1 { format!("{:.2}", order(rows[k - 2][j], rows[k - 1][j])) } else { "-".to_string() };
+        writeln!(
+            t,
+            "{nd:>4}  {reached:>7}  {unreached:>9}  {floored:>7} | {:>15}  {:>8}  {:>5} | {:>13}  {:>8}  {:>5}  {:>11} | {:>16}  {:>5}  {:>7}  {:>5} | {:>8}  {:>7} | {:>10.3}  {:.3}  {}  {:>5}",
+            e3(g1n, 1e-12),
+            e3(g1o, 1e-12),
+            o(0),
+            e3(gan, 1e-12),
+            e3(gao, 1e-12),
+            o(1),
+            e3(curv, 1e-12),
+            e3(mn, 1e-12),
+            o(2),
+            e3(mx, 1e-12),
+            o(3),
+            e3(mo, 1e-12),
+            e3(xo, 1e-12),
+            dmean,
+            dmax,
+            e3(resid, 1e-12),
+            o(6)
+        )
+        .unwrap();
+        // the rule is applied as stated, and beats the old one everywhere
+        assert!(g1n < 0.1 * g1o && gan < gao, "cylinder ghosts: new {g1n}, {gan} vs old {g1o}, {gao}");
+        assert!(mn < mo && mx < xo, "cylinder surface: new {mn}, {mx} vs old {mo}, {xo}");
+        // the fluid gap pulls the centroid into the body (dn < 0; with G < 0, T(R) > T_w); a
+        // gap of at most Δx/2 moves it by less than half of that: |T(R) − T_w| < |G| Δx/4
+        assert!(dmean < 0.0, "centroid offset {dmean} Δx not into the body");
+        assert!(mx < grad.abs() * dx / 4.0 / dt, "surface error {mx} above |G| Δx/4 = {}", grad.abs() * dx / 4.0 / dt);
+    }
+    for r in rows.windows(2) {
+        // ghosts: ring 1 falls, all reached ghosts at second order (the curvature of the log
+        // profile, which a linear extension cannot follow, over depths up to 2h − 3Δx/2)
+        assert!(r[1][0] < r[0][0], "first-ring ghost error not falling: {:?}", rows);
+        assert!(order(r[0][1], r[1][1]) > 1.8, "ghost error order: {:?}", rows);
+        // surface: what is left after the centroid offset falls at least at first order
+        assert!(order(r[0][6], r[1][6]) > 1.0, "surface residual order: {:?}", rows);
     }
     insta::assert_snapshot!("dirichlet_cylinder", t);
 }
