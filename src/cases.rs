@@ -3,6 +3,7 @@
 pub const SHIPPED: &[(&str, &str)] = &[
     ("dam_break", include_str!("../cases/dam_break.toml")),
     ("dam_break_pysph", include_str!("../cases/dam_break_pysph.toml")),
+    ("heat_slab", include_str!("../cases/heat_slab.toml")),
     ("hydrostatic", include_str!("../cases/hydrostatic.toml")),
     ("poiseuille", include_str!("../cases/poiseuille.toml")),
     ("taylor_green", include_str!("../cases/taylor_green.toml")),

@@ -115,3 +115,15 @@ pub fn wall_penetration(s: &Scene) -> (usize, f64) {
         })
         .reduce(|| (0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
 }
+
+/// Heat content ∫ρ c_p (T − T_ref) dA = Σ m c_p (T − T_ref), mean and largest fluid temperature.
+pub fn heat(s: &Scene, t_ref: f64) -> Option<(f64, f64, f64)> {
+    let t = s.fluid.temperature.as_ref()?;
+    let cp = s.case.material.cp?;
+    let f = &s.fluid;
+    let (q, mt, m, tmax) = (0..f.len())
+        .into_par_iter()
+        .map(|i| (f.mass[i] * cp * (t[i] - t_ref), f.mass[i] * t[i], f.mass[i], t[i]))
+        .reduce(|| (0.0, 0.0, 0.0, f64::NEG_INFINITY), |a, b| (a.0 + b.0, a.1 + b.1, a.2 + b.2, a.3.max(b.3)));
+    Some((q, mt / m, tmax))
+}

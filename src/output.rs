@@ -86,8 +86,12 @@ impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         if self.0.is_finite() {
             write!(f, "{:?}", self.0)
-        } else {
+        } else if self.0.is_nan() {
             write!(f, "nan")
+        } else if self.0 > 0.0 {
+            write!(f, "inf")
+        } else {
+            write!(f, "-inf")
         }
     }
 }

@@ -104,6 +104,8 @@ pub fn run_observed(case: &Case, opts: &RunOptions, observe: &mut dyn FnMut(&Sce
     let mut max_energy_rise: f64 = f64::NEG_INFINITY;
     let mut max_penetration: f64 = 0.0;
     let heat_cols = case.physics.heat;
+    // reference temperature of heat_content: the coldest initial fluid temperature
+    let t_ref = case.fluid.iter().filter_map(|b| b.temperature).fold(f64::INFINITY, f64::min);
     let start = Instant::now();
     let bar = progress_bar(opts.progress, t_end);
     let mut last_line = Instant::now();
@@ -148,6 +150,9 @@ pub fn run_observed(case: &Case, opts: &RunOptions, observe: &mut dyn FnMut(&Sce
             ]);
             if heat_cols {
                 row.push(("dt_thermal", integ.last.thermal));
+                if let Some((q, tm, tx)) = crate::diagnostics::heat(&scene, t_ref) {
+                    row.extend([("heat_content", q), ("t_mean", tm), ("t_max", tx)]);
+                }
             }
             if case.physics.free_surface {
                 row.push(("front_x", front_x(&scene)));
