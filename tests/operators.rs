@@ -313,13 +313,12 @@ interval = 0.1
 /// - "odd": f_ghost = 2T_w − f(x_g, −y_g), the exact odd extension of f − T_w. The support is
 ///   then complete and this measures the operator with the ghost lattice of `Walls` (positions,
 ///   volumes, number of layers): it must converge like the interior (order ≈ 2).
-/// - "adami": f_ghost = 2T_w − f̃, f̃ the Shepard value of the fluid around the ghost, from
-///   `Walls::update` (what the solver uses). f̃ is f at the weighted centroid of the fluid seen by
-///   the ghost, not at the mirror point, so the ghost values carry an O(Δx ∂f/∂n) error which
-///   the 1/h² of the Laplacian turns into an O(1/Δx) error at the first rows: it does NOT
-///   converge pointwise. Recorded, and asserted as what it is. The "flux err" column is the
-///   band integral of the error (the heat flux through the wall it implies, relative to the
-///   exact flux): that one converges for both rules.
+/// - "adami": the ghost field of `Walls::update` (what the solver uses): the linear extension
+///   through the wall, f_ghost = T_w − (f̃ − T_w) d_g/d̄, f̃ the Shepard value of the fluid around
+///   the ghost and d̄ the depth of its centroid. (The plain rule 2T_w − f̃ assumes d̄ = d_g; it
+///   left an O(Δx ∂f/∂n) ghost error that the 1/h² of the Laplacian turned into an error growing
+///   as 1/Δx at the first rows.) The "flux err" column is the band integral of the error (the
+///   heat flux through the wall it implies, relative to the exact flux).
 #[test]
 fn laplacian_next_to_wall() {
     let kw = 2.0 * PI;
@@ -392,22 +391,15 @@ fn laplacian_next_to_wall() {
         assert!(order(w[0].0, w[1].0) >= 1.8, "odd-extension near-wall order: {odd:?}");
     }
     assert!(odd[2].0 < 5e-3, "odd-extension near-wall error {odd:?}");
-    // Adami ghosts: the near-wall Laplacian error grows under refinement (O(1/Δx), see above);
-    // it is larger than with the exact extension at every resolution
-    for (a, o) in adami.iter().zip(odd) {
-        assert!(a.0 > o.0, "Adami vs odd: {adami:?} {odd:?}");
-    }
-    assert!(adami[1].0 > adami[0].0 && adami[2].0 > adami[1].0, "Adami near-wall error was expected to grow: {adami:?}");
-    // ... yet the wall heat flux it implies (the band integral) converges: the pointwise errors
-    // of the first rows alternate in sign and cancel in the sum. With the odd extension the
-    // flux error falls fast (≥ 4× per halving); with Adami ghosts it falls, more slowly.
-    for w in odd.windows(2) {
-        assert!(w[0].2 > 4.0 * w[1].2, "odd-extension wall-flux error: {odd:?}");
-    }
+    // the solver's ghosts (linear extension with the distance ratio): the near-wall Laplacian
+    // error falls under refinement (measured orders 1.9, 1.1; the deepest, unreached ghost
+    // layer keeps T_w and is the remaining first-order part), and the wall heat flux it implies
+    // (the band integral) falls by more than 4× per halving, as with the exact extension
     for w in adami.windows(2) {
-        assert!(w[1].2 < w[0].2, "Adami wall-flux error should fall: {adami:?}");
+        assert!(order(w[0].0, w[1].0) > 0.9, "solver-ghost near-wall order: {adami:?}");
+        assert!(w[0].2 > 4.0 * w[1].2, "solver-ghost wall-flux error: {adami:?}");
     }
-    assert!(adami[2].2 < 0.05, "Adami wall-flux error at 1/dx = 80: {adami:?}");
+    assert!(adami[2].2 < 5e-3, "solver-ghost wall-flux error at 1/dx = 80: {adami:?}");
     insta::assert_snapshot!("laplacian_next_to_wall", t);
 }
 
