@@ -296,7 +296,6 @@ impl Scheme {
         let fsr = &self.fs_region;
         let (ff, fw) = (&self.ff, &self.fw);
         let shift_on = t.shifting && with_shifting;
-        let no_suction = wl.no_suction;
         let r2max = k.support2();
         let c0 = s.eos.c0;
         let rho0 = s.eos.rho0;
@@ -357,11 +356,7 @@ impl Scheme {
                 // continuity sees the wall's own velocity (Adami 2012)
                 let du = [w.vx[j] - ui[0], w.vy[j] - ui[1]];
                 r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
-                // free-surface flows: a wall only pushes (p_w ≥ 0 already; the liquid's own
-                // tension must not hold it against a wall either, or a layer running along the
-                // roof of a tank creeps into it)
-                let pw = if no_suction { w.p[j].max(-pi) } else { w.p[j] };
-                let a = momentum::pressure_pair(inv_rho, pi, pw, gf, dx, dy, vj);
+                let a = momentum::pressure_pair(inv_rho, pi, w.p[j], gf, dx, dy, vj);
                 r.ax += a[0];
                 r.ay += a[1];
                 let fij = gf * r2 / (r2 + eta2);
