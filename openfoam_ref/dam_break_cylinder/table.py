@@ -23,6 +23,17 @@ def _f(v, spec):
     return "–" if v is None else format(v, spec)
 
 
+def _window(root, case, mesh, ts_max):
+    """peak |fx_0| (signed) and mean q_0 over t* <= ts_max from series_steps.csv."""
+    import csv
+    p = os.path.join(root, case, mesh, "series_steps.csv")
+    rs = [r for r in csv.DictReader(open(p)) if float(r["t_star"]) <= ts_max + 1e-9]
+    fx = max((float(r["fx_0"]) for r in rs), key=abs)
+    integ = sum(0.5 * (float(a["q_0"]) + float(b["q_0"])) * (float(b["t"]) - float(a["t"]))
+                for a, b in zip(rs[:-1], rs[1:]))
+    return fx, integ / float(rs[-1]["t"])
+
+
 def rows(root):
     out = []
     for case in CASES:
@@ -35,14 +46,19 @@ def rows(root):
             at = m.get("at_t_star", {})
             nb = 1 if case == "dam_break_cylinder" else 2
             fr = m.get("front_x_at_t_star", {})
-            cur = {"front": fr.get("1.5"), "fx": m.get("peak_fx_0"),
-                   "q": m.get("q_0_mean")}
+            cur = {"front": fr.get("1.5"), "te": m.get("t_star_end", 0), "mesh": mesh}
             change = []
-            for k in ("front", "fx", "q"):
-                if prev and prev.get(k) and cur.get(k) is not None:
-                    change.append("%+.1f %%" % (100 * (cur[k] - prev[k]) / abs(prev[k])))
-                else:
-                    change.append("–")
+            if prev:
+                te = min(prev["te"], cur["te"])
+                fx0, q0 = _window(root, case, prev["mesh"], te)
+                fx1, q1 = _window(root, case, mesh, te)
+                for a, b in ((prev["front"], cur["front"]), (fx0, fx1), (q0, q1)):
+                    change.append("%+.1f %%" % (100 * (b - a) / abs(a)) if a and b is not None
+                                  else "–")
+                if te < max(prev["te"], cur["te"]) - 0.01:
+                    change[-1] += " (t* ≤ %.2f)" % te
+            else:
+                change = ["–"] * 3
             out.append("| %s | %s | %d | %s | %d | %.3g | %s | %s | %s | %s | %s | %s | %s |" % (
                 case.replace("dam_break_", ""), mesh, m["cells"],
                 _f(m.get("execution_time_s"), ".0f"), m.get("time_steps", 0),
@@ -98,6 +114,30 @@ of the same runs (see Temperature above).
 """
 
 
+T_STAR_END = {"dam_break_cylinder": 8.90, "dam_break_two_cylinders": 6.79,
+              "dam_break_cylinder_square": 6.79}
+
+
+def status(root):
+    """One line per case: which meshes are complete, partial (to which t*) or missing."""
+    out = []
+    for case in CASES:
+        parts = []
+        for mesh in MESHES:
+            p = os.path.join(root, case, mesh, "metrics.json")
+            if not os.path.isfile(p):
+                parts.append("%s not run" % mesh)
+                continue
+            te = json.load(open(p)).get("t_star_end", 0)
+            if te < T_STAR_END[case] - 0.01:
+                parts.append("%s **partial, to t* = %.2f** (continue: `openfoam_ref/run.sh %s "
+                             "--mesh %s --resume`)" % (mesh, te, case, mesh))
+            else:
+                parts.append("%s complete (t* = %.2f)" % (mesh, te))
+        out.append("- `%s`: %s." % (case, "; ".join(parts)))
+    return out
+
+
 def readme(path, root):
     text = open(path).read()
     i = text.index("## Dam-break references")
@@ -124,6 +164,11 @@ def main():
 
 
 def print_tables(root):
+    print("Status of the runs:")
+    print()
+    for line in status(root):
+        print(line)
+    print()
     print("| scene | mesh | cells | CPU s | steps | t* end | front x (m) at t* 1.0 / 1.5 / 2.0 | "
           "peak fx_b N/m (t*) | mean q_b MW/m | heat balance (rect.) | max heat: air phase / "
           "cells α<0.5 | "
