@@ -2,7 +2,8 @@
 """Run one dam-break reference case (standard library only; called by CASE/run_case.sh).
 
     run_dam_break.py --case dam_break_cylinder --mesh coarse|medium|fine|smoke
-                     [--t-end T] [--resume] [--max-co C] [--no-vtk] [--extract-only]
+                     [--t-end T | --t-star-end TS] [--resume] [--max-co C] [--no-vtk]
+                     [--extract-only]
 
 Scratch: $OF_WORK_ROOT/CASE-MESH/ (default openfoam_ref/work/). Results:
 $OF_RESULTS_ROOT/CASE/MESH/ (default openfoam_ref/results/).
@@ -79,6 +80,8 @@ def main(argv=None):
     ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES))
     ap.add_argument("--mesh", required=True, choices=sorted(dbc.MESHES))
     ap.add_argument("--t-end", type=float, default=None, help="simulated end time (s)")
+    ap.add_argument("--t-star-end", type=float, default=None,
+                    help="end time as t* (e.g. 47.63 for the calm state of the single cylinder)")
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--max-co", type=float, default=0.5)
     ap.add_argument("--no-vtk", action="store_true")
@@ -91,7 +94,8 @@ def main(argv=None):
     res_root = os.environ.get("OF_RESULTS_ROOT", os.path.join(ref_dir, "results"))
     wd = os.path.join(work_root, "%s-%s" % (a.case, a.mesh))
     rd = os.path.join(res_root, a.case, a.mesh)
-    t_end = a.t_end if a.t_end is not None else dbc.t_of_tstar(dbc.T_STAR_END[scene])
+    t_end = a.t_end if a.t_end is not None else dbc.t_of_tstar(
+        a.t_star_end if a.t_star_end is not None else dbc.T_STAR_END[scene])
 
     if not a.extract_only:
         fresh = not (a.resume and os.path.isfile(os.path.join(wd, "constant/polyMesh/owner")))
