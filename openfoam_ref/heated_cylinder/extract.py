@@ -344,6 +344,14 @@ def main(argv=None):
             metrics["nu_change_last"] < STEADY_TOL * 0.1
         if steady_solver:
             metrics["iterations"] = int(t_last)
+            try:
+                txt = open(os.path.join(work, "system", "fvSolution")).read()
+                rc = txt[txt.index("residualControl"):]
+                rc = rc[rc.index("{") + 1:rc.index("}")]
+                metrics["residual_control"] = {k: float(v) for k, v in
+                                               re.findall(r"(\w+)\s+([0-9.eE+-]+)\s*;", rc)}
+            except (OSError, ValueError):
+                pass
             metrics["t_end"] = None
         cline = read_centreline(work)
         if cline is not None:

@@ -43,7 +43,7 @@ def main(argv):
             if not os.path.exists(p):
                 continue
             m = json.load(open(p))
-            row = [re_dir[2:], mesh + ("*" if "mapFields" in m.get("initial_condition", "") else ""),
+            row = [re_dir[2:], mesh + ("†" if "mapFields" in m.get("initial_condition", "") else ""),
                    str(m.get("cells")), f"{m.get('execution_time_s', 0):.0f}"]
             for key, _name, d in COLS:
                 v = m.get(key)
@@ -73,6 +73,8 @@ def richardson(vals, d, r=1.5):
     e21, e32 = f1 - f2, f2 - f3
     if e21 == 0:
         return f"{f1:.{d}f} (converged)"
+    if abs(e21 / f1) < 1e-3 and abs(e32 / f2) < 1e-3:
+        return f"{f1:.{d}f} (changes < 0.1%)"
     if e32 == 0 or e32 / e21 <= 0:
         return "oscillatory"
     p = math.log(e32 / e21) / math.log(r)
