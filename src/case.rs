@@ -469,7 +469,7 @@ impl Case {
             if lo[0] < -eps || lo[1] < -eps || hi[0] > d.width + eps || hi[1] > d.height + eps {
                 return err(key, "reaches outside the domain or into a tank wall");
             }
-            if self.physics.heat != b.temperature.is_some() && b.temperature.is_some() {
+            if !self.physics.heat && b.temperature.is_some() {
                 return err(format!("{key}.temperature"), "is given but physics.heat is off");
             }
             for (j, _) in self.body[..i].iter().enumerate() {

@@ -148,5 +148,4 @@ impl Integrator {
             *y += d[1];
         });
     }
-
 }

@@ -83,7 +83,7 @@ impl Scene {
         let grid_hi = [d.width + lo_pad(0, Side::Right), d.height + lo_pad(1, Side::Top)];
         let mut fluid_grid = CellGrid::new(grid_lo, grid_hi, kernel.support() * (1.0 + crate::neighbours::SKIN), periodic)?;
         let mut wall_grid = fluid_grid.clone();
-        let mut scene = Scene { case: case.clone(), dx, kernel, eos, fluid, walls, fluid_grid: fluid_grid.clone(), wall_grid: wall_grid.clone(), bodies, grid_lo, grid_hi, t: 0.0, step: 0 };
+        let mut scene = Scene { case: case.clone(), dx, kernel, eos, fluid, walls, fluid_grid: fluid_grid.clone(), wall_grid: wall_grid.clone(), bodies, grid_lo, grid_hi, t: 0.0, step: 0 }; // grids filled below
         // ghosts are fixed: sort them by cell once
         wall_grid.build(&scene.walls.set.x, &scene.walls.set.y).map_err(|e| format!("a wall particle lies outside the grid at ({}, {})", e.x, e.y))?;
         let order: Vec<u32> = wall_grid.cell_order().to_vec();
