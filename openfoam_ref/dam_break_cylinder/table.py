@@ -52,18 +52,22 @@ def rows(root):
                 te = min(prev["te"], cur["te"])
                 fx0, q0 = _window(root, case, prev["mesh"], te)
                 fx1, q1 = _window(root, case, mesh, te)
-                for a, b in ((prev["front"], cur["front"]), (fx0, fx1), (q0, q1)):
+                i0, _ = _window(root, case, prev["mesh"], 2.43)
+                i1, _ = _window(root, case, mesh, 2.43)
+                for a, b in ((prev["front"], cur["front"]), (abs(i0), abs(i1)), (abs(fx0), abs(fx1)),
+                             (q0, q1)):
                     change.append("%+.1f %%" % (100 * (b - a) / abs(a)) if a and b is not None
                                   else "–")
                 if te < max(prev["te"], cur["te"]) - 0.01:
                     change[-1] += " (t* ≤ %.2f)" % te
             else:
-                change = ["–"] * 3
-            out.append("| %s | %s | %d | %s | %d | %.3g | %s | %s | %s | %s | %s | %s | %s |" % (
+                change = ["–"] * 4
+            imp, _ = _window(root, case, mesh, 2.43)
+            out.append("| %s | %s | %d | %s | %d | %.3g | %s | %.0f | %s | %s | %s | %s | %s | %s |" % (
                 case.replace("dam_break_", ""), mesh, m["cells"],
                 _f(m.get("execution_time_s"), ".0f"), m.get("time_steps", 0),
                 m.get("t_star_end", 0),
-                " / ".join(_f(fr.get(k), ".3f") for k in ("1.0", "1.5", "2.0")),
+                " / ".join(_f(fr.get(k), ".3f") for k in ("1.0", "1.5", "2.0")), imp,
                 " / ".join("%s (%.2f)" % (_f(m.get("peak_fx_%d" % b), ".0f"),
                                           m.get("peak_fx_%d_t_star" % b, 0)) for b in range(nb)),
                 " / ".join(_f(m.get("q_%d_mean" % b) and m["q_%d_mean" % b] / 1e6, ".2f")
@@ -110,7 +114,11 @@ over all time steps (rectangle rule of the implicit step in brackets); the water
 balance closes to a few 1e-4, and the difference between the two is the heat carried by the
 air phase. Cells with α < 0.5 hold much more: mostly the water of interface cells, whose
 share depends on the interface width in cells. Routes A and B are the two cross-check temperature routes
-of the same runs (see Temperature above).
+of the same runs (see Temperature above). The late force peaks (t* > 6: the plunging jet
+and the returning flow hitting the obstacles) are impact spikes that change strongly from
+mesh to mesh; the front, the first impact (t* < 2.43) and the mean heat flow are the
+mesh-stable numbers. Changes from the previous mesh are taken over the common time window
+when one run is partial.
 """
 
 
@@ -170,10 +178,10 @@ def print_tables(root):
         print(line)
     print()
     print("| scene | mesh | cells | CPU s | steps | t* end | front x (m) at t* 1.0 / 1.5 / 2.0 | "
-          "peak fx_b N/m (t*) | mean q_b MW/m | heat balance (rect.) | max heat: air phase / "
+          "impact fx_0 (t* < 2.43) N/m | peak fx_b N/m (t*) | mean q_b MW/m | heat balance (rect.) | max heat: air phase / "
           "cells α<0.5 | "
-          "water area change | change from previous mesh: front 1.5 / peak fx_0 / mean q_0 |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "water area change | change from previous mesh: front 1.5 / impact fx_0 / peak abs(fx_0) / mean q_0 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows(root):
         print(r)
     print()
