@@ -73,7 +73,7 @@ impl Scene {
         if fluid.is_empty() {
             return Err("the fluid blocks hold no particle at this spacing".into());
         }
-        let walls = Walls::from_case(case, dx, &eos);
+        let mut walls = Walls::from_case(case, dx, &eos);
         let periodic = case.periodic();
         let t = case.wall_layers() as f64 * dx;
         let margin = 2.0 * kernel.support();
@@ -81,17 +81,14 @@ impl Scene {
         let lo_pad = |axis: usize, s: Side| if periodic[axis] { 0.0 } else if d.walls.contains(&s) { t + margin } else { margin };
         let grid_lo = [-lo_pad(0, Side::Left), -lo_pad(1, Side::Bottom)];
         let grid_hi = [d.width + lo_pad(0, Side::Right), d.height + lo_pad(1, Side::Top)];
-        let mut fluid_grid = CellGrid::new(grid_lo, grid_hi, kernel.support() * (1.0 + crate::neighbours::SKIN), periodic)?;
-        let mut wall_grid = fluid_grid.clone();
-        let mut scene = Scene { case: case.clone(), dx, kernel, eos, fluid, walls, fluid_grid: fluid_grid.clone(), wall_grid: wall_grid.clone(), bodies, grid_lo, grid_hi, t: 0.0, step: 0 }; // grids filled below
+        let fluid_grid = CellGrid::new(grid_lo, grid_hi, kernel.support() * (1.0 + crate::neighbours::SKIN), periodic)?;
         // ghosts are fixed: sort them by cell once
-        wall_grid.build(&scene.walls.set.x, &scene.walls.set.y).map_err(|e| format!("a wall particle lies outside the grid at ({}, {})", e.x, e.y))?;
-        let order: Vec<u32> = wall_grid.cell_order().to_vec();
-        scene.walls.permute(&order);
-        wall_grid.build(&scene.walls.set.x, &scene.walls.set.y).expect("same points");
-        fluid_grid.build(&scene.fluid.x, &scene.fluid.y).map_err(|e| format!("a fluid particle lies outside the grid at ({}, {})", e.x, e.y))?;
-        scene.fluid_grid = fluid_grid;
-        scene.wall_grid = wall_grid;
+        let mut wall_grid = fluid_grid.clone();
+        wall_grid.build(&walls.set.x, &walls.set.y).map_err(|e| format!("a wall particle lies outside the grid at ({}, {})", e.x, e.y))?;
+        let order = wall_grid.cell_order().to_vec();
+        walls.permute(&order);
+        wall_grid.build(&walls.set.x, &walls.set.y).expect("same points");
+        let mut scene = Scene { case: case.clone(), dx, kernel, eos, fluid, walls, fluid_grid, wall_grid, bodies, grid_lo, grid_hi, t: 0.0, step: 0 };
         scene.sort_fluid()?;
         Ok(scene)
     }
