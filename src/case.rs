@@ -240,6 +240,12 @@ pub struct Numerics {
     /// independent of the time-step `cfl`.
     #[serde(default = "default_shifting_cfl")]
     pub shifting_cfl: f64,
+    /// Time of the volume relaxation, in units of h/c0.
+    #[serde(default = "default_volume_relaxation_time")]
+    pub volume_relaxation_time: f64,
+    /// Tolerance of the volume relaxation: |Γ_i/Γ0 − 1| below it is left alone.
+    #[serde(default = "default_volume_tolerance")]
+    pub volume_tolerance: f64,
     /// Largest allowed |ρ − ρ0|/ρ0 before a run stops as unstable.
     #[serde(default = "default_density_tolerance")]
     pub density_tolerance: f64,
@@ -272,6 +278,14 @@ fn default_delta() -> f64 {
 fn default_alpha() -> f64 {
     0.03
 }
+fn default_volume_relaxation_time() -> f64 {
+    crate::scheme::continuity::VOLUME_RELAXATION_TIME
+}
+
+fn default_volume_tolerance() -> f64 {
+    crate::scheme::continuity::VOLUME_TOLERANCE
+}
+
 fn default_shifting_cfl() -> f64 {
     1.5
 }
@@ -301,6 +315,9 @@ pub struct Physics {
     /// Energy equation (eq. 7).
     #[serde(default)]
     pub heat: bool,
+    /// Volume relaxation of the density outside F_s (module `scheme::continuity`).
+    #[serde(default)]
+    pub volume_relaxation: bool,
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -463,6 +480,8 @@ impl Case {
         in_range("numerics.delta", n.delta, 0.0, 1.0, false)?;
         in_range("numerics.alpha", n.alpha, 0.0, 1.0, false)?;
         in_range("numerics.shifting_cfl", n.shifting_cfl, 0.0, 5.0, false)?;
+        in_range("numerics.volume_relaxation_time", n.volume_relaxation_time, 1.0, 1.0e6, false)?;
+        in_range("numerics.volume_tolerance", n.volume_tolerance, 0.0, 0.5, false)?;
         in_range("numerics.density_tolerance", n.density_tolerance, 0.0, 1.0, true)?;
 
         let m = &self.material;

@@ -47,6 +47,19 @@ impl Kernel {
         r * self.grad_factor(r)
     }
 
+    /// Kernel sum Γ0 = Σ_(a,b) Δx² W(|(a, b)| Δx) of a point of an unbounded square lattice of
+    /// spacing `dx`: the value Σ_j W_ij V_j takes in a uniform bulk (1 + 1.2e-3 at h = 2Δx).
+    pub fn lattice_sum(&self, dx: f64) -> f64 {
+        let n = (self.support() / dx).ceil() as i64;
+        let mut s = 0.0;
+        for a in -n..=n {
+            for b in -n..=n {
+                s += self.w(((a * a + b * b) as f64).sqrt() * dx);
+            }
+        }
+        s * dx * dx
+    }
+
     /// `(dW/dr)/r`, so that `∇_i W_ij = grad_factor(r) · r_ij`; finite at r = 0.
     #[inline(always)]
     pub fn grad_factor(&self, r: f64) -> f64 {
@@ -62,6 +75,17 @@ impl Kernel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lattice_sum_tends_to_one_with_the_neighbour_count() {
+        // the sum is the midpoint rule of ∫W dA = 1 on the lattice: its error falls fast with h/Δx
+        let e = |r: f64| (Kernel::new(r).lattice_sum(1.0) - 1.0).abs();
+        assert!(e(2.0) < 2e-3 && e(3.0) < e(2.0) / 4.0, "{} {}", e(2.0), e(3.0));
+        // a brute sum over a wider lattice agrees (the support is 2h)
+        let k = Kernel::new(0.02);
+        let wide: f64 = (-10i64..=10).flat_map(|a| (-10i64..=10).map(move |b| (a, b))).map(|(a, b)| k.w(((a * a + b * b) as f64).sqrt() * 0.01)).sum::<f64>() * 1e-4;
+        assert!((k.lattice_sum(0.01) - wide).abs() < 1e-14);
+    }
     use approx::assert_relative_eq;
 
     /// ∫ W dA = 1 by quadrature in polar coordinates.

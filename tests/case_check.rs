@@ -66,6 +66,8 @@ fn impossible_values_are_rejected() {
         (GOOD.replace("dx = 0.025", "dx = 0.0"), "numerics.dx"),
         (GOOD.replace("cfl = 0.25", "cfl = 1.5"), "numerics.cfl"),
         (GOOD.replace("c0_factor = 10.0", "c0_factor = 3.0"), "numerics.c0_factor"),
+        (GOOD.replace("c0_factor = 10.0", "c0_factor = 10.0\nvolume_relaxation_time = 0.5"), "numerics.volume_relaxation_time"),
+        (GOOD.replace("c0_factor = 10.0", "c0_factor = 10.0\nvolume_tolerance = -0.01"), "numerics.volume_tolerance"),
         (GOOD.replace("interval = 0.1", "interval = 0.0"), "output.interval"),
         (GOOD.replace("walls = [\"left\", \"right\", \"bottom\"]", "walls = [\"left\", \"left\"]"), "domain.walls"),
         (GOOD.replace("\nviscosity = true", "\nheat = true\nviscosity = true"), "material.cp"),

@@ -1,5 +1,6 @@
 //! Unit checks of the stabilising terms of the scheme (SPEC §1): the δ-term (eqs. 8–9, with
-//! the diffusive sign), particle shifting (eq. 12) and free-surface detection (λ criterion).
+//! the diffusive sign), particle shifting (eq. 12), free-surface detection (λ criterion) and
+//! the volume relaxation (module `scheme::continuity`).
 
 use thermosph::case::Case;
 use thermosph::scene::Scene;
@@ -85,6 +86,48 @@ fn delta_term_vanishes_for_a_linear_field() {
     // ψ_ij vanishes with the renormalised gradient, at the block's edges as well
     let worst = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     assert!(worst < 1e-9 * scale, "largest δ-rate {worst:e} (scale {scale:e})");
+}
+
+/// dρ/dt of a periodic lattice at rest with the volume relaxation alone, with every density
+/// set to `rho` and every mass to `mass_factor · ρ0 Δx²`.
+fn relaxation_rate(rho: f64, mass_factor: f64) -> (Scene, Vec<f64>) {
+    let mut s = block(true, "volume_relaxation = true");
+    let m = mass_factor * s.eos.rho0 * s.dx * s.dx;
+    for i in 0..s.fluid.len() {
+        s.fluid.rho[i] = rho;
+        s.fluid.p[i] = s.eos.pressure(rho);
+        s.fluid.mass[i] = m;
+    }
+    let d = delta_rate(&mut s);
+    (s, d)
+}
+
+#[test]
+fn volume_relaxation_is_zero_where_volumes_fill_the_space() {
+    // any uniform density whose volumes m/ρ are the lattice cells: Γ_i = Γ0 exactly
+    for f in [1.0, 1.03] {
+        let (s, d) = relaxation_rate(f * 1000.0, f);
+        let worst = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let scale = s.eos.rho0 * s.eos.c0 / s.kernel.h;
+        assert!(worst < 1e-12 * scale, "ρ = {f} ρ0: largest rate {worst:e}");
+    }
+}
+
+#[test]
+fn volume_relaxation_lowers_the_density_of_volumes_too_small() {
+    let n = &block(true, "").case.numerics;
+    let (tau, tol) = (n.volume_relaxation_time, n.volume_tolerance);
+    // ρ = 1.03 ρ0 at the mass of ρ0 cells: V = m/ρ, Γ_i = Γ0/1.03, ε = 1/1.03 − 1
+    let rho = 1.03 * 1000.0;
+    let (s, d) = relaxation_rate(rho, 1.0);
+    let e: f64 = 1.0 / 1.03 - 1.0;
+    let exact = rho * -(e.abs() - tol) * s.eos.c0 / (tau * s.kernel.h);
+    for x in &d {
+        assert!((x - exact).abs() < 1e-9 * exact.abs(), "rate {x:e}, exact {exact:e}");
+    }
+    // inside the tolerance nothing happens: ε = 1/1.004 − 1
+    let (_, d) = relaxation_rate(1.004 * 1000.0, 1.0);
+    assert!(d.iter().all(|&x| x == 0.0), "a mismatch within the tolerance {tol} must be left alone");
 }
 
 /// Shifting displacement of eq. 12 at the midpoint evaluation, for a flow speed U.

@@ -127,3 +127,40 @@ fn hydrostatic(h_over_dx: usize, tau: f64) {
 fn hydrostatic_tank_at_rest() {
     hydrostatic(40, 20.0);
 }
+
+/// Mean height of the fluid particles and mean interior kernel sum after `t_end` of the block
+/// falling onto a pool, with the volume relaxation on or off.
+fn block_onto_pool(relaxation: bool, t_end: f64) -> (f64, f64) {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/cases/block_onto_pool.toml")).unwrap();
+    let mut case = thermosph::case::Case::parse(&text).unwrap();
+    case.physics.volume_relaxation = relaxation;
+    case.output.t_end = t_end;
+    case.output.frame_every = 0;
+    let dir = tempfile::tempdir().unwrap();
+    let mut last = (f64::NAN, f64::NAN);
+    run_observed(&case, &opts(&dir), &mut |s: &Scene, sc| {
+        let f = &s.fluid;
+        let ymean = f.y.iter().sum::<f64>() / f.len() as f64;
+        last = (ymean, thermosph::diagnostics::interior_kernel_sum(s, sc).unwrap());
+    })
+    .unwrap();
+    last
+}
+
+/// The merge of two free surfaces keeps the water's volume: after the block has fallen onto
+/// the pool the water is 0.4 m deep (mean particle height 0.2 m, exact up to the hydrostatic
+/// compression of ≈ 0.1%), and the interior volumes fill the space (kernel sum within the
+/// relaxation's tolerance of the lattice sum). Without the volume relaxation the water swells.
+#[test]
+fn merging_free_surfaces_keep_the_water_volume() {
+    let (ymean, ks) = block_onto_pool(true, 2.0);
+    let case = thermosph::case::Case::parse(&std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/cases/block_onto_pool.toml")).unwrap()).unwrap();
+    let gamma0 = thermosph::kernel::Kernel::new(case.numerics.h_over_dx * case.numerics.dx).lattice_sum(case.numerics.dx);
+    let tol = case.numerics.volume_tolerance;
+    eprintln!("block onto pool, t = 2 s: mean height {ymean:.4} m (exact 0.2), interior kernel sum {ks:.4} (lattice {gamma0:.4})");
+    assert!((ymean - 0.2).abs() < 0.002, "mean height {ymean}");
+    assert!((ks / gamma0 - 1.0).abs() < tol + 1e-3, "kernel sum {ks}");
+    let (ymean_off, ks_off) = block_onto_pool(false, 0.6);
+    eprintln!("without the volume relaxation, t = 0.6 s: mean height {ymean_off:.4} m, kernel sum {ks_off:.4}");
+    assert!(ymean_off > 0.25, "the reproducer no longer swells without the relaxation: {ymean_off}");
+}

@@ -1,5 +1,37 @@
 //! Continuity, eq. 5, with the δ-SPH density diffusion of eqs. 8–9 (Antuono et al. 2010) in
-//! the diffusive sign of SPEC §1.
+//! the diffusive sign of SPEC §1, and the volume relaxation (our addition, off unless a case
+//! declares `physics.volume_relaxation`).
+//!
+//! Volume relaxation: outside the free-surface region F_s, where a particle's support is full,
+//! `dρ_i/dt += ρ_i ε_d/τ`, ε = Γ_i/Γ0 − 1 less a tolerance d, with Γ_i = Σ_j W_ij V_j (fluid and ghosts, V = m/ρ), Γ0 the
+//! lattice sum of the kernel (`Kernel::lattice_sum`) and τ = `numerics.volume_relaxation_time`
+//! · h/c0. It relaxes ρ towards the normalised summation density ρ_i Γ_i/Γ0 (the density the
+//! particles' positions give, as in the free-surface density summation of Zhang, Hu & Adams
+//! 2017 with its reference sum σ0). It vanishes wherever continuity and the geometry agree
+//! (a lattice at any uniform density: Γ_i = Γ0 exactly). It acts where they drift apart:
+//! shifting (eq. 12) moves particles without changing their density, and where two free
+//! surfaces merge continuity raises ρ across the closing gap before the particles touch; both
+//! leave volumes m/ρ smaller than the space the particles fill, so the water swells (README,
+//! "Volume relaxation"). τ = 100 h/c0 (≈ 430 steps at the acoustic limit): slow against the
+//! acoustic time of a support, so pressure waves keep their continuity density. Tolerance
+//! d = 5·10⁻³ (`numerics.volume_tolerance`): Γ_i is a noisy volume estimate particle by particle
+//! (positions jittered by 0.05Δx scatter it by 1·10⁻² about Γ0) and depends on the arrangement;
+//! without the tolerance the relaxation acts on that noise (hydrostatic tank at H/Δx = 20:
+//! pressure error 1.19% against 0.89% without the term; with d = 5·10⁻³, 0.91%).
+
+/// Default τ of the volume relaxation, in units of h/c0.
+pub const VOLUME_RELAXATION_TIME: f64 = 100.0;
+
+/// Default tolerance d of the volume relaxation.
+pub const VOLUME_TOLERANCE: f64 = 5.0e-3;
+
+/// `ρ_i ε_d/τ` with ε = Γ_i/Γ0 − 1 less the tolerance d (ε_d = sign ε · max(|ε| − d, 0)), with
+/// `inv_tau = 1/τ` and `inv_gamma0 = 1/Γ0`.
+#[inline(always)]
+pub fn volume_relaxation(rho_i: f64, gamma_i: f64, inv_gamma0: f64, tolerance: f64, inv_tau: f64) -> f64 {
+    let e = gamma_i * inv_gamma0 - 1.0;
+    rho_i * e.signum() * (e.abs() - tolerance).max(0.0) * inv_tau
+}
 
 /// `−ρ_i (u_j − u_i)·∇_i W_ij V_j` with `∇_i W_ij = gf·r_ij`.
 #[inline(always)]

@@ -27,6 +27,7 @@ pub struct Terms {
     pub shifting: bool,
     pub free_surface: bool,
     pub heat: bool,
+    pub volume_relaxation: bool,
 }
 
 /// Pass-1 results per fluid particle.
@@ -35,7 +36,8 @@ pub struct Geometry {
     /// Correction matrix L_i, row-major.
     pub l: [f64; 4],
     pub lambda: f64,
-    /// Kernel sum Σ W V (fluid and ghosts).
+    /// Kernel sum Γ_i = Σ W V over the fluid (V = m/ρ) and the ghosts (their geometric volume
+    /// m/ρ0: a ghost's density follows the extrapolated pressure, not a compression).
     pub gamma: f64,
     pub normal: [f64; 2],
     /// Laplacian normaliser of eq. 7, `c_i = max(½, −½ Σ_j F_ij |r_ij|² V_j)` over fluid and
@@ -90,6 +92,10 @@ pub struct Scheme {
     delta: f64,
     alpha: f64,
     inv_w_dx: f64,
+    /// 1/Γ0, tolerance and 1/τ of the volume relaxation (module `continuity`).
+    inv_gamma0: f64,
+    volume_tolerance: f64,
+    inv_tau_volume: f64,
 }
 
 impl Scheme {
@@ -103,6 +109,7 @@ impl Scheme {
             shifting: p.shifting,
             free_surface: p.free_surface,
             heat: p.heat,
+            volume_relaxation: p.volume_relaxation,
         };
         Scheme {
             terms,
@@ -137,12 +144,16 @@ impl Scheme {
             delta: c.numerics.delta,
             alpha: c.numerics.alpha,
             inv_w_dx: 1.0 / scene.kernel.w(scene.dx),
+            inv_gamma0: 1.0 / scene.kernel.lattice_sum(scene.dx),
+            volume_tolerance: c.numerics.volume_tolerance,
+            inv_tau_volume: scene.eos.c0 / (c.numerics.volume_relaxation_time * scene.kernel.h),
         }
     }
 
     /// Whether pass 1 runs (L_i, λ_i, Γ_i, ⟨∇ρ⟩ᴸ are computed).
     pub fn needs_geometry(&self) -> bool {
-        self.terms.delta_sph || self.terms.free_surface || self.terms.shifting || self.heat_normalised
+        let t = &self.terms;
+        t.delta_sph || t.free_surface || t.shifting || t.volume_relaxation || self.heat_normalised
     }
 
     /// Marks the neighbour lists stale (after particles were reordered, inserted or removed).
@@ -313,6 +324,7 @@ impl Scheme {
         let eta2 = 1e-4 * k.h * k.h;
         let lap_on = self.heat_normalised;
         let dirichlet = s.walls.wall_temperature.as_deref();
+        let inv_rho0 = 1.0 / s.eos.rho0;
         self.geo.par_iter_mut().zip(self.grad_rho.par_iter_mut()).enumerate().for_each(|(i, (g, gro))| {
             let (xi, yi, rhoi) = (f.x[i], f.y[i], f.rho[i]);
             let mut b = [0.0; 3];
@@ -320,7 +332,7 @@ impl Scheme {
             let mut sg = [0.0; 2];
             let mut gr = [0.0; 2];
             let mut lap = 0.0;
-            let mut acc = |dx: f64, dy: f64, r2: f64, vj: f64, drho: f64, conducts: bool| {
+            let mut acc = |dx: f64, dy: f64, r2: f64, vj: f64, vgeo: f64, drho: f64, conducts: bool| {
                 let r = r2.sqrt();
                 let gf = k.grad_factor(r);
                 if lap_on && conducts {
@@ -330,15 +342,15 @@ impl Scheme {
                 b[0] += c * dx * dx;
                 b[1] += c * dx * dy;
                 b[2] += c * dy * dy;
-                gam += k.w(r) * vj;
+                gam += k.w(r) * vgeo;
                 sg[0] += gf * dx * vj;
                 sg[1] += gf * dy * vj;
                 gr[0] += drho * gf * dx * vj;
                 gr[1] += drho * gf * dy * vj;
             };
-            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], f.rho[j] - rhoi, true));
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], vol[j], f.rho[j] - rhoi, true));
             fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
-                acc(dx, dy, r2, w.mass[j] / w.rho[j], w.rho[j] - rhoi, dirichlet.is_some_and(|d| !d[j].is_nan()))
+                acc(dx, dy, r2, w.mass[j] / w.rho[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, dirichlet.is_some_and(|d| !d[j].is_nan()))
             });
             let bm = Matrix2::new(b[0], b[1], b[1], b[2]);
             let l = invert_or_identity(&bm);
@@ -417,6 +429,7 @@ impl Scheme {
         let eta2 = 1e-4 * h * h;
         let g = s.case.material.gravity;
         let (mu, kcp, delta, alpha, inv_w_dx) = (self.mu, self.conductivity_over_cp, self.delta, self.alpha, self.inv_w_dx);
+        let (inv_gamma0, vol_tol, inv_tau_volume) = (self.inv_gamma0, self.volume_tolerance, self.inv_tau_volume);
         let ft = f.temperature.as_deref();
         // adiabatic walls exchange no heat: their conduction pairs are left out, as at the
         // free surface (a zero normal flux, and heat conserved exactly)
@@ -507,6 +520,9 @@ impl Scheme {
                 }
             });
             r.drho += delta * h * c0 * dsum;
+            if t.volume_relaxation && !fs_i {
+                r.drho += continuity::volume_relaxation(rhoi, geo[i].gamma, inv_gamma0, vol_tol, inv_tau_volume);
+            }
             r.ax += g[0];
             r.ay += g[1];
             *out = r;
