@@ -400,14 +400,13 @@ impl Scheme {
                 !blocked
             };
         });
-        let surf = &self.surface;
-        self.fs_region.par_iter_mut().enumerate().for_each(|(i, r)| {
-            let mut near = surf[i];
-            if !near {
-                ff.for_each(i, &f.x, &f.y, f.x[i], f.y[i], r2max, |j, _, _, _| near |= surf[j]);
-            }
-            *r = near;
-        });
+        // F_s from the surface particles outwards (few): a particle is in F_s when it lies within
+        // 2h of a surface particle, and the pair relation is symmetric
+        self.fs_region.copy_from_slice(&self.surface);
+        let region = &mut self.fs_region;
+        for i in (0..f.len()).filter(|&i| self.surface[i]) {
+            ff.for_each(i, &f.x, &f.y, f.x[i], f.y[i], r2max, |j, _, _, _| region[j] = true);
+        }
     }
 
     /// Pass 2: the fused rates; the shifting sums only where they are used (the midpoint).
