@@ -2,8 +2,8 @@
 //! the diffusive sign of SPEC §1, and the volume relaxation (our addition, off unless a case
 //! declares `physics.volume_relaxation`).
 //!
-//! Volume relaxation: outside the free-surface region F_s, where a particle's support is full,
-//! `dρ_i/dt += ρ_i ε_d/τ`, ε = Γ_i/Γ0 − 1 less a tolerance d, with Γ_i = Σ_j W_ij V_j (fluid and ghosts, V = m/ρ), Γ0 the
+//! Volume relaxation: where a particle's support holds fluid only (outside the free-surface
+//! region F_s, and no ghost within 2h), `dρ_i/dt += ρ_i ε_d/τ`, ε = Γ_i/Γ0 − 1 less a tolerance d, with Γ_i = Σ_j W_ij V_j (fluid and ghosts, V = m/ρ), Γ0 the
 //! lattice sum of the kernel (`Kernel::lattice_sum`) and τ = `numerics.volume_relaxation_time`
 //! · h/c0. It relaxes ρ towards the normalised summation density ρ_i Γ_i/Γ0 (the density the
 //! particles' positions give, as in the free-surface density summation of Zhang, Hu & Adams
@@ -17,7 +17,10 @@
 //! d = 5·10⁻³ (`numerics.volume_tolerance`): Γ_i is a noisy volume estimate particle by particle
 //! (positions jittered by 0.05Δx scatter it by 1·10⁻² about Γ0) and depends on the arrangement;
 //! without the tolerance the relaxation acts on that noise (hydrostatic tank at H/Δx = 20:
-//! pressure error 1.19% against 0.89% without the term; with d = 5·10⁻³, 0.91%).
+//! pressure error 1.19% against 0.89% without the term; with d = 5·10⁻³, 0.91%). Next to a
+//! wall or body it stays off: a tension it draws there pulls particles through the ghosts,
+//! whose pressure is floored at 0 (dam_break_cylinder at Δx = 0.01 stopped at t = 1.69 s, a
+//! particle 0.50Δx inside the cylinder).
 
 /// Default τ of the volume relaxation, in units of h/c0.
 pub const VOLUME_RELAXATION_TIME: f64 = 100.0;

@@ -39,6 +39,8 @@ pub struct Geometry {
     /// Kernel sum Γ_i = Σ W V over the fluid (V = m/ρ) and the ghosts (their geometric volume
     /// m/ρ0: a ghost's density follows the extrapolated pressure, not a compression).
     pub gamma: f64,
+    /// Whether a ghost lies within the support.
+    pub near_wall: bool,
     pub normal: [f64; 2],
     /// Laplacian normaliser of eq. 7, `c_i = max(½, −½ Σ_j F_ij |r_ij|² V_j)` over fluid and
     /// Dirichlet ghosts (1 when the normalisation is off).
@@ -332,6 +334,7 @@ impl Scheme {
             let mut sg = [0.0; 2];
             let mut gr = [0.0; 2];
             let mut lap = 0.0;
+            let mut near_wall = false;
             let mut acc = |dx: f64, dy: f64, r2: f64, vj: f64, vgeo: f64, drho: f64, conducts: bool| {
                 let r = r2.sqrt();
                 let gf = k.grad_factor(r);
@@ -350,8 +353,10 @@ impl Scheme {
             };
             ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], vol[j], f.rho[j] - rhoi, true));
             fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
+                near_wall = true;
                 acc(dx, dy, r2, w.mass[j] / w.rho[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, dirichlet.is_some_and(|d| !d[j].is_nan()))
             });
+            g.near_wall = near_wall;
             let bm = Matrix2::new(b[0], b[1], b[1], b[2]);
             let l = invert_or_identity(&bm);
             let nv = l * nalgebra::Vector2::new(sg[0], sg[1]);
@@ -519,7 +524,7 @@ impl Scheme {
                 }
             });
             r.drho += delta * h * c0 * dsum;
-            if t.volume_relaxation && !fs_i {
+            if t.volume_relaxation && !fs_i && !geo[i].near_wall {
                 r.drho += continuity::volume_relaxation(rhoi, geo[i].gamma, inv_gamma0, vol_tol, inv_tau_volume);
             }
             r.ax += g[0];
