@@ -170,7 +170,9 @@ pub struct OpenBoundary {
     /// Inflow temperature (required for an inflow when heat is on).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub temperature: Option<f64>,
-    /// Buffer depth in particle layers; default and minimum ⌈2h/Δx⌉ (a full kernel support).
+    /// Buffer depth in particle layers; default and minimum ⌈(2 + SKIN)h/Δx⌉: a kernel support
+    /// plus the travel allowed between two neighbour-list rebuilds (`neighbours::SKIN`), since
+    /// the buffers are refilled and trimmed only at the rebuilds (module `boundary::open`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub layers: Option<usize>,
     /// Inflow start-up: the velocity rises as U (1 − cos(π t/T))/2 over this time T.
@@ -397,7 +399,13 @@ impl Case {
 
     /// Depth of the buffer of open boundary i, in layers.
     pub fn buffer_layers(&self, i: usize) -> usize {
-        self.open_boundary[i].layers.unwrap_or_else(|| self.wall_layers())
+        self.open_boundary[i].layers.unwrap_or_else(|| self.min_buffer_layers())
+    }
+
+    /// Fewest buffer layers: ⌈(2 + SKIN)h/Δx⌉, a kernel support plus the travel between two
+    /// refills of the buffers (at the neighbour-list rebuilds, at most SKIN·h).
+    pub fn min_buffer_layers(&self) -> usize {
+        ((2.0 + crate::neighbours::SKIN) * self.numerics.h_over_dx - 1e-9).ceil() as usize
     }
 
     /// Number of ghost layers for a full kernel support: ⌈2h/Δx⌉.
@@ -630,10 +638,13 @@ impl Case {
                     }
                 }
             }
-            let min = self.wall_layers();
+            let min = self.min_buffer_layers();
             if let Some(l) = ob.layers {
                 if l < min {
-                    return err(format!("{key}.layers"), format!("{l} layers are less than a kernel support: at least ⌈2h/Δx⌉ = {min}"));
+                    return err(
+                        format!("{key}.layers"),
+                        format!("{l} layers are less than a kernel support plus the neighbour-list skin travel: at least ⌈(2 + {})h/Δx⌉ = {min}", crate::neighbours::SKIN),
+                    );
                 }
                 if l > 100 {
                     return err(format!("{key}.layers"), format!("{l} layers: at most 100"));

@@ -104,6 +104,7 @@ impl Integrator {
         }
         s.wrap_periodic();
         if let Some(ob) = &mut s.open {
+            // crossings change kinds only; a removal renumbers the set
             if ob.exchange(&mut s.fluid) {
                 sc.invalidate_lists();
             }

@@ -181,9 +181,14 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
     let mut failure: Option<String> = None;
     let ckpt_tol = 1e-9 * case.output.interval;
     loop {
-        // a checkpoint at every frame time, before the rates of the new step are evaluated
-        if let Some(&(tf, true)) = sched.times.get(sched.next) {
-            if (tf - scene.t).abs() <= ckpt_tol && !(resuming && scene.step == st.step) {
+        if let Some(&(tf, frame)) = sched.times.get(sched.next) {
+            let now = (tf - scene.t).abs() <= ckpt_tol;
+            if now && scene.open.is_some() {
+                // the state written at an output time has its buffers flushed (module open)
+                scheme.invalidate_lists();
+            }
+            // a checkpoint at every frame time, before the rates of the new step are evaluated
+            if now && frame && !(resuming && scene.step == st.step) {
                 if let Err(e) = scene.sort_fluid() {
                     failure = Some(e);
                     break;

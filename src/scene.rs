@@ -82,7 +82,7 @@ impl Scene {
         }
         let open = OpenBoundaries::from_case(case);
         if let Some(ob) = &open {
-            ob.fill(&mut fluid, dx, case.domain.height, &eos);
+            ob.fill(&mut fluid, dx, &eos);
         }
         let mut walls = Walls::from_case(case, dx, &eos);
         let periodic = case.periodic();

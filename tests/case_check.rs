@@ -122,6 +122,7 @@ fn open_boundary_errors_name_the_key() {
         (good.replace(inflow, "kind = \"inflow\"\nside = \"right\"\nvelocity = [-1.0, 0.0]"), "open_boundary[1].side", "a second open boundary"),
         (good.replace(inflow, "kind = \"inflow\"\nside = \"top\"\nvelocity = [0.0, -1.0]"), "open_boundary[0].side", "left and right sides only"),
         (good.replace(inflow, &format!("{inflow}\nlayers = 2")), "open_boundary[0].layers", "less than a kernel support"),
+        (good.replace(inflow, &format!("{inflow}\nlayers = 4")), "open_boundary[0].layers", "plus the neighbour-list skin travel: at least ⌈(2 + 0.1)h/Δx⌉ = 5"),
         (good.replace(inflow, &format!("{inflow}\ntemperature = 300.0")), "open_boundary[0].temperature", "physics.heat is off"),
         (good.replace(inflow, &format!("{inflow}\nramp_time = -1.0")), "open_boundary[0].ramp_time", "must be ≥ 0"),
         (good.replace("kind = \"outflow\"\nside = \"right\"", "kind = \"outflow\"\nside = \"right\"\nvelocity = [1.0, 0.0]"), "open_boundary[1].velocity", "not allowed for an outflow"),

@@ -1,11 +1,14 @@
 //! Open boundaries (src/boundary/open.rs): the buffer mechanics against exact answers.
 //! A uniform stream between an inflow and an outflow must stay uniform with a constant particle
 //! count and equal mass fluxes; the conveyor of the inflow creates particles on the lattice;
-//! the zero-gradient extrapolation is exact for fields that do not vary across the interface.
+//! the zero-gradient extrapolation is exact for fields that do not vary across the interface;
+//! between two refills of the buffers (at the neighbour-list rebuilds) they still cover the
+//! fluid's supports and what lies past the outflow's end stays outside them.
 
 mod common;
 use common::{opts, shipped};
 use thermosph::boundary::open::fluid_count;
+use thermosph::integrator::Integrator;
 use thermosph::particles::Kind;
 use thermosph::run::run_observed;
 use thermosph::scene::Scene;
@@ -180,4 +183,62 @@ fn extrapolation_is_exact_for_fields_along_the_interface() {
         assert_eq!((r.ax, r.ay, r.drho, r.shift), (0.0, 0.0, 0.0, [0.0, 0.0]));
     }
     assert!(checked[0] > 20 && checked[1] > 20, "{checked:?}");
+}
+
+/// The buffers are refilled and trimmed only when the neighbour lists are rebuilt (module
+/// open). At the start of every step, after the particles changed kind at the interfaces, each
+/// inflow row must still be one lattice row (spacing Δx, the first particle within Δx of the
+/// interface) reaching at least 2h − Δx deep, so that it fills the support of the fluid next to
+/// it; every outflow particle past the buffer's far end must be outside the support of all
+/// fluid; the mass counters must match the fluid mass exactly.
+#[test]
+fn buffers_between_refills_cover_the_support() {
+    let case = shipped("uniform_stream");
+    let mut s = Scene::new(&case).unwrap();
+    let mut sc = Scheme::new(&s);
+    let mut integ = Integrator::default();
+    let (dx, h, w) = (s.dx, s.kernel.h, case.domain.width);
+    let ny = (case.domain.height / dx).round() as usize;
+    let (layers, depth) = (case.buffer_layers(0), case.buffer_layers(1) as f64 * dx);
+    let fluid_mass = |s: &Scene| (0..s.fluid.len()).filter(|&i| s.fluid.kind[i] == Kind::Fluid as u8).map(|i| s.fluid.mass[i]).sum::<f64>();
+    let m0 = fluid_mass(&s);
+    let (mut short_rows, mut past_end, mut steps) = (0, 0, 0);
+    let mut rows: Vec<Vec<f64>> = vec![Vec::new(); ny];
+    while s.t < 1.0 {
+        let dt = integ.prepare(&mut s, &mut sc).unwrap();
+        let f = &s.fluid;
+        rows.iter_mut().for_each(|r| r.clear());
+        let mut beyond = Vec::new();
+        for i in (0..f.len()).filter(|&i| f.kind[i] == Kind::Buffer as u8) {
+            if f.x[i] < 0.0 {
+                rows[(f.y[i] / dx - 0.5).round() as usize].push(-f.x[i]);
+            } else if f.x[i] - w > depth {
+                beyond.push(i);
+            }
+        }
+        for (j, r) in rows.iter_mut().enumerate() {
+            r.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            assert!(r[0] >= 0.0 && r[0] < dx, "t = {}: row {j} starts {} Δx upstream", s.t, r[0] / dx);
+            for p in r.windows(2) {
+                assert!((p[1] - p[0] - dx).abs() < 1e-9 * dx, "t = {}: row {j} spaced {} Δx", s.t, (p[1] - p[0]) / dx);
+            }
+            assert!(r[r.len() - 1] >= 2.0 * h - dx - 1e-9 * dx, "t = {}: row {j} reaches only {} Δx", s.t, r[r.len() - 1] / dx);
+            short_rows += (r.len() < layers) as usize;
+        }
+        past_end += !beyond.is_empty() as usize;
+        for i in (0..f.len()).filter(|&i| f.kind[i] == Kind::Fluid as u8) {
+            for &b in &beyond {
+                let r = (f.x[i] - f.x[b]).hypot(f.y[i] - f.y[b]);
+                assert!(r >= 2.0 * h, "t = {}: fluid {i} sees the outflow particle {b} past the end at {} h", s.t, r / h);
+            }
+        }
+        let ob = s.open.as_ref().unwrap();
+        let m = fluid_mass(&s);
+        assert!((m - m0 - (ob.mass_in - ob.mass_out)).abs() < 1e-12 * m0, "t = {}: fluid mass {m} − {m0} ≠ in − out", s.t);
+        integ.step(&mut s, &mut sc, dt).unwrap();
+        steps += 1;
+    }
+    eprintln!("{steps} steps, {} list builds; step starts with rows awaiting their refill: {short_rows} (row·steps), with particles past the outflow's end: {past_end}", sc.list_builds);
+    // the deferred states were met
+    assert!(short_rows > 0 && past_end > 0, "rows {short_rows}, past the end {past_end}");
 }

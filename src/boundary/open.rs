@@ -1,6 +1,7 @@
 //! Open boundaries: inflow and outflow buffers outside the domain (Lastiwka, Basa & Quinlan
 //! 2009; Federico et al. 2012; Tafuni et al. 2018). A buffer is `layers` lattice layers deep
-//! (at least one kernel support, so that the fluid next to it sees a full support). Its
+//! (at least ⌈(2 + SKIN)h/Δx⌉: one kernel support, so that the fluid next to it sees a full
+//! support, plus the travel allowed between two neighbour-list rebuilds, see below). Its
 //! particles live in the fluid set with kind 2 (`Kind::Buffer`): the fluid sees them in every
 //! neighbour sum as fluid neighbours with their own values, and their own rates are cleared, so
 //! they move at their set velocity and keep their set values.
@@ -8,18 +9,33 @@
 //! - Inflow: velocity U(t) prescribed (uniform; optionally ramped as U (1 − cos(π t/T))/2 over a
 //!   start-up time T), temperature prescribed, pressure extrapolated from the fluid (zero
 //!   normal gradient), as in Tafuni et al. 2018; an optional velocity pulse (a transverse kick
-//!   that breaks the symmetry of a wake) is added over a short interval. A buffer particle that crosses the interface
-//!   becomes fluid, and a new one is created one buffer depth upstream of it, on the lattice:
-//!   each lattice row is a conveyor, with neither gaps nor overlaps (buffer particles move
-//!   along x only; a transverse inflow velocity acts through the neighbour sums).
+//!   that breaks the symmetry of a wake) is added over a short interval. A buffer particle that
+//!   crosses the interface becomes fluid; each lattice row is a conveyor, refilled upstream on
+//!   the lattice, with neither gaps nor overlaps (buffer particles move along x only; a
+//!   transverse inflow velocity acts through the neighbour sums).
 //! - Outflow: velocity and temperature extrapolated from the fluid (zero normal gradient),
 //!   the normal velocity held ≥ 0 (no backflow into the buffer's far end, which no particle
 //!   refills), pressure fixed at the background p0 (the level of the pressure field). Fluid
 //!   crossing the interface becomes buffer; buffer past the far end is removed.
 //!
+//! When the set changes: a change of kind keeps every index, and the neighbour lists hold all
+//! kinds, so the crossings (`exchange`, after every step) leave the lists valid. Removal and
+//! creation renumber the set; they wait for the next rebuild of the lists by their skin
+//! criterion, always at the start of a step (`flush`, called by `Scheme::evaluate`, whose
+//! look-ahead keeps the lists valid through the midpoint). Between two rebuilds no particle
+//! moves more than SKIN·h, so with the depth above every inflow row still reaches 2h − Δx deep
+//! (the support of the fluid at the interface is filled), and outflow buffer past the far end,
+//! more than (2 + SKIN)h from the interface, lies outside the support of all fluid (which is at
+//! most half a step past the interface before it changes kind); the wall ghosts under a
+//! buffer's end see it, as they saw the end before. Fluid drifting back into an inflow buffer
+//! is removed at once (it would overlap the lattice; the lists are then rebuilt). The run
+//! rebuilds the lists at every output time, so what it writes is flushed; a checkpoint holds
+//! the particles just before that flush, which depends on them alone, so a resumed run repeats
+//! it exactly.
+//!
 //! Extrapolation (zero gradient): a buffer particle takes the Shepard mean
 //! `Σ_f f_f W V_f / Σ_f W V_f` of the fluid around its mirror point across the interface.
-//! Mass crossing each interface is counted (`mass_in`, `mass_out`, cumulative).
+//! Mass crossing each interface is counted as it crosses (`mass_in`, `mass_out`, cumulative).
 
 use crate::case::{Case, OpenKind, Side};
 use crate::kernel::Kernel;
@@ -56,8 +72,12 @@ pub struct OpenBoundaries {
     /// Cumulative mass that entered through inflows and left through outflows.
     pub mass_in: f64,
     pub mass_out: f64,
+    /// Lattice rows of a buffer (the domain height over Δx).
+    rows: usize,
     remove: Vec<bool>,
     created: Vec<Particle>,
+    /// Most upstream particle (index, depth) of each inflow row, per buffer and row.
+    upstream: Vec<Option<(usize, f64)>>,
     /// Indices of the buffer particles and their new values (vx, vy, ρ, p, T).
     idx: Vec<u32>,
     vals: Vec<[f64; 5]>,
@@ -100,8 +120,10 @@ impl OpenBoundaries {
             mid: 0.5 * w,
             mass_in: 0.0,
             mass_out: 0.0,
+            rows: (case.domain.height / dx).round() as usize,
             remove: Vec::new(),
             created: Vec::new(),
+            upstream: Vec::new(),
             idx: Vec::new(),
             vals: Vec::new(),
         })
@@ -135,8 +157,8 @@ impl OpenBoundaries {
 
     /// Fills every buffer with lattice layers of spacing Δx over the domain height, at rest
     /// at p0 (the first `update` sets their values).
-    pub fn fill(&self, f: &mut Particles, dx: f64, height: f64, eos: &Eos) {
-        let ny = (height / dx).round() as usize;
+    pub fn fill(&self, f: &mut Particles, dx: f64, eos: &Eos) {
+        let ny = self.rows;
         let rho = eos.density(eos.p0);
         for b in &self.buffers {
             for k in 0..b.layers {
@@ -216,18 +238,16 @@ impl OpenBoundaries {
         }
     }
 
-    /// After a step: buffer particles that crossed into the domain become fluid (a new inflow
-    /// particle is created upstream), fluid that crossed into an outflow becomes buffer,
-    /// outflow buffer past the far end and fluid that drifted back into an inflow buffer are
-    /// removed. Returns whether the particle set changed (then the neighbour lists are stale).
-    /// The order of the kept particles is unchanged; new ones are appended (the run's periodic
-    /// sort by cell puts them in place).
+    /// After a step, the crossings: a buffer particle that entered the domain becomes fluid,
+    /// fluid that entered an outflow becomes buffer (kinds change in place, the mass is counted
+    /// as it crosses); fluid that drifted back into an inflow buffer is removed (it would
+    /// overlap the buffer's lattice). Returns whether a particle was removed (then the
+    /// neighbour lists are stale); the rest of the buffers' changes wait for `flush`.
     pub fn exchange(&mut self, f: &mut Particles) -> bool {
         let n = f.len();
         self.remove.clear();
         self.remove.resize(n, false);
-        self.created.clear();
-        let (mut changed, mut removed) = (false, false);
+        let mut removed = false;
         for i in 0..n {
             let Some(bi) = self.buffer_at(f.x[i]) else { continue };
             let b = &self.buffers[bi];
@@ -235,14 +255,12 @@ impl OpenBoundaries {
             let m = f.mass[i];
             if f.kind[i] == Kind::Fluid as u8 {
                 if d >= 0.0 {
-                    changed = true;
                     match b.kind {
                         OpenKind::Outflow => {
                             f.kind[i] = Kind::Buffer as u8;
                             self.mass_out += m;
                         }
                         OpenKind::Inflow => {
-                            // backflow into the inflow buffer, which holds its own lattice
                             self.remove[i] = true;
                             removed = true;
                             self.mass_in -= m;
@@ -254,30 +272,75 @@ impl OpenBoundaries {
                 // enters the neighbour sums, the lattice rows stay put
                 f.y[i] = ((f.y[i] / self.dx - 0.5).round() + 0.5) * self.dx;
             } else if d < 0.0 {
-                changed = true;
                 f.kind[i] = Kind::Fluid as u8;
                 match b.kind {
-                    OpenKind::Inflow => {
-                        self.mass_in += m;
-                        self.created.push(Particle {
-                            x: f.x[i] + b.out * b.depth,
-                            y: f.y[i],
-                            vx: f.vx[i],
-                            vy: f.vy[i],
-                            rho: f.rho[i],
-                            p: f.p[i],
-                            mass: m,
-                            kind: Kind::Buffer,
-                            body: -1,
-                            temperature: f.temperature.as_ref().map_or(0.0, |t| t[i]),
-                        });
-                    }
+                    OpenKind::Inflow => self.mass_in += m,
                     OpenKind::Outflow => self.mass_out -= m,
                 }
-            } else if b.kind == OpenKind::Outflow && d > b.depth {
-                changed = true;
-                removed = true;
-                self.remove[i] = true;
+            }
+        }
+        if removed {
+            f.remove_where(&self.remove);
+        }
+        removed
+    }
+
+    /// At a rebuild of the neighbour lists (start of a step): outflow buffer past the far end
+    /// is removed, and each inflow lattice row is refilled from its most upstream particle
+    /// outward in steps of Δx while within the buffer depth (the conveyor: no gap, no overlap).
+    /// The order of the kept particles is unchanged; new ones are appended (the run's periodic
+    /// sort by cell puts them in place). Nothing changes when nothing is pending. Err if an
+    /// inflow row has emptied (the buffer is shallower than the travel since the last refill).
+    pub fn flush(&mut self, f: &mut Particles) -> Result<(), String> {
+        let n = f.len();
+        let rows = self.rows;
+        self.remove.clear();
+        self.remove.resize(n, false);
+        self.upstream.clear();
+        self.upstream.resize(self.buffers.len() * rows, None);
+        let mut removed = false;
+        for i in (0..n).filter(|&i| f.kind[i] == Kind::Buffer as u8) {
+            let Some(bi) = self.buffer_at(f.x[i]) else { continue };
+            let b = &self.buffers[bi];
+            let d = (f.x[i] - b.face) * b.out;
+            match b.kind {
+                OpenKind::Outflow => {
+                    if d > b.depth {
+                        self.remove[i] = true;
+                        removed = true;
+                    }
+                }
+                OpenKind::Inflow => {
+                    let row = ((f.y[i] / self.dx - 0.5).round().max(0.0) as usize).min(rows.saturating_sub(1));
+                    let u = &mut self.upstream[bi * rows + row];
+                    if u.is_none_or(|(_, du)| d > du) {
+                        *u = Some((i, d));
+                    }
+                }
+            }
+        }
+        self.created.clear();
+        for (bi, b) in self.buffers.iter().enumerate().filter(|(_, b)| b.kind == OpenKind::Inflow) {
+            for row in 0..rows {
+                let Some((i, d)) = self.upstream[bi * rows + row] else {
+                    return Err(format!("inflow row {row} emptied between two refills: the buffer of {} layers is too shallow for the travel", b.layers));
+                };
+                let mut k = 1.0;
+                while d + k * self.dx < b.depth {
+                    self.created.push(Particle {
+                        x: f.x[i] + b.out * k * self.dx,
+                        y: f.y[i],
+                        vx: f.vx[i],
+                        vy: f.vy[i],
+                        rho: f.rho[i],
+                        p: f.p[i],
+                        mass: f.mass[i],
+                        kind: Kind::Buffer,
+                        body: -1,
+                        temperature: f.temperature.as_ref().map_or(0.0, |t| t[i]),
+                    });
+                    k += 1.0;
+                }
             }
         }
         if removed {
@@ -286,7 +349,7 @@ impl OpenBoundaries {
         for q in &self.created {
             f.push(*q);
         }
-        changed
+        Ok(())
     }
 }
 

@@ -72,6 +72,9 @@ pub struct Scheme {
     x_built: Vec<f64>,
     y_built: Vec<f64>,
     lists_valid: bool,
+    /// The lists were last rebuilt at a midpoint (open boundaries: rebuild again at the next
+    /// start, where the buffers are flushed).
+    rebuilt_at_midpoint: bool,
     /// How often the lists were rebuilt.
     pub list_builds: u64,
     /// Loads per ghost (bodies, and walls with a Dirichlet temperature) of the last
@@ -119,6 +122,7 @@ impl Scheme {
             x_built: Vec::new(),
             y_built: Vec::new(),
             lists_valid: false,
+            rebuilt_at_midpoint: false,
             list_builds: 0,
             ghost_loads: Vec::new(),
             body_loads: vec![loads::Load::default(); c.body.len() + 1],
@@ -152,12 +156,23 @@ impl Scheme {
 
     /// Whether some fluid particle moved more than `SKIN·h` since the lists were built (then a
     /// pair may have come within the support unlisted; `(1 + SKIN)·2h` lists allow `SKIN·h` each).
-    fn lists_stale(&self, s: &Scene) -> bool {
+    /// With open boundaries the particle set changes only at a rebuild at the start of a step
+    /// (`OpenBoundaries::flush`), so there the lists must last through the midpoint as well:
+    /// a particle's displacement plus its half-step travel ½ dt |u_i| must stay within SKIN·h,
+    /// with dt at most the acoustic limit cfl h/(c0 + |u_i|) (SPEC §1) or the case's fixed dt.
+    fn lists_stale(&self, s: &Scene, start: bool) -> bool {
         let f = &s.fluid;
         if !self.lists_valid || self.x_built.len() != f.len() {
             return true;
         }
-        let lim2 = (SKIN * s.kernel.h).powi(2);
+        let open = s.open.is_some();
+        if open && start && self.rebuilt_at_midpoint {
+            return true;
+        }
+        let lim = SKIN * s.kernel.h;
+        let lim2 = lim.powi(2);
+        let look_ahead = open && start;
+        let (cfl_h, c0, fixed_dt) = (s.case.numerics.cfl * s.kernel.h, s.eos.c0, s.case.numerics.dt);
         let per = s.fluid_grid.period();
         (0..f.len()).into_par_iter().any(|i| {
             let mut dx = f.x[i] - self.x_built[i];
@@ -168,22 +183,36 @@ impl Scheme {
             if let Some(l) = per[1] {
                 dy -= l * (dy / l).round();
             }
-            dx * dx + dy * dy > lim2
+            if look_ahead {
+                let u = f.vx[i].hypot(f.vy[i]);
+                let left = lim - 0.5 * fixed_dt.unwrap_or(cfl_h / (c0 + u)) * u;
+                left < 0.0 || dx * dx + dy * dy > left * left
+            } else {
+                dx * dx + dy * dy > lim2
+            }
         })
     }
 
     /// Ghosts, pass 1 and pass 2 at the scene's current state. The grid and the neighbour
-    /// lists are rebuilt when a particle has moved more than the skin allows (Verlet lists).
+    /// lists are rebuilt when a particle has moved more than the skin allows (Verlet lists);
+    /// a rebuild at the start of a step first flushes the open-boundary buffers (the particle
+    /// set may change only there).
     /// `start`: the start of a step, where pass 1 and free-surface detection run; at the
     /// midpoint their results are kept (L_i, λ_i, ⟨∇ρ⟩ᴸ lag by dt/2).
     pub fn evaluate(&mut self, s: &mut Scene, start: bool) -> Result<(), String> {
-        let fresh = self.lists_stale(s);
+        let fresh = self.lists_stale(s, start);
         let mut clock = std::time::Instant::now();
         let mut lap = |k: usize, ps: &mut [f64; 5]| {
             let now = std::time::Instant::now();
             ps[k] += (now - clock).as_secs_f64();
             clock = now;
         };
+        if fresh && start {
+            if let Some(ob) = &mut s.open {
+                // removal and creation in the buffers, deferred to this rebuild
+                ob.flush(&mut s.fluid)?;
+            }
+        }
         let n = s.fluid.len();
         if fresh {
             s.rebuild_fluid_grid()?;
@@ -197,6 +226,7 @@ impl Scheme {
             self.y_built.clear();
             self.y_built.extend_from_slice(&f.y);
             self.lists_valid = true;
+            self.rebuilt_at_midpoint = !start;
             self.list_builds += 1;
         }
         if let Some(ob) = &mut s.open {
