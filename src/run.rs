@@ -183,9 +183,16 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
     loop {
         if let Some(&(tf, frame)) = sched.times.get(sched.next) {
             let now = (tf - scene.t).abs() <= ckpt_tol;
-            if now && scene.open.is_some() {
+            if let (true, Some(ob)) = (now, &mut scene.open) {
                 // the state written at an output time has its buffers flushed (module open)
-                scheme.invalidate_lists();
+                match ob.pending(&scene.fluid) {
+                    Ok(true) => scheme.invalidate_lists(),
+                    Ok(false) => {}
+                    Err(e) => {
+                        failure = Some(e);
+                        break;
+                    }
+                }
             }
             // a checkpoint at every frame time, before the rates of the new step are evaluated
             if now && frame && !(resuming && scene.step == st.step) {

@@ -29,9 +29,9 @@
 //! most half a step past the interface before it changes kind); the wall ghosts under a
 //! buffer's end see it, as they saw the end before. Fluid drifting back into an inflow buffer
 //! is removed at once (it would overlap the lattice; the lists are then rebuilt). The run
-//! rebuilds the lists at every output time, so what it writes is flushed; a checkpoint holds
-//! the particles just before that flush, which depends on them alone, so a resumed run repeats
-//! it exactly.
+//! rebuilds the lists at an output time where a change is `pending`, so what it writes is
+//! flushed; a checkpoint holds the particles just before that flush, which depends on them
+//! alone, so a resumed run repeats it exactly.
 //!
 //! Extrapolation (zero gradient): a buffer particle takes the Shepard mean
 //! `Σ_f f_f W V_f / Σ_f W V_f` of the fluid around its mirror point across the interface.
@@ -289,9 +289,24 @@ impl OpenBoundaries {
     /// is removed, and each inflow lattice row is refilled from its most upstream particle
     /// outward in steps of Δx while within the buffer depth (the conveyor: no gap, no overlap).
     /// The order of the kept particles is unchanged; new ones are appended (the run's periodic
-    /// sort by cell puts them in place). Nothing changes when nothing is pending. Err if an
-    /// inflow row has emptied (the buffer is shallower than the travel since the last refill).
+    /// sort by cell puts them in place).
     pub fn flush(&mut self, f: &mut Particles) -> Result<(), String> {
+        if !self.pending(f)? {
+            return Ok(());
+        }
+        if self.remove.iter().any(|&r| r) {
+            f.remove_where(&self.remove);
+        }
+        for q in &self.created {
+            f.push(*q);
+        }
+        Ok(())
+    }
+
+    /// Whether `flush` would change the set: marks the outflow particles past the far end and
+    /// lists the particles that refill the inflow rows. Err if an inflow row has emptied (the
+    /// buffer is shallower than the travel since the last refill).
+    pub fn pending(&mut self, f: &Particles) -> Result<bool, String> {
         let n = f.len();
         let rows = self.rows;
         self.remove.clear();
@@ -343,13 +358,7 @@ impl OpenBoundaries {
                 }
             }
         }
-        if removed {
-            f.remove_where(&self.remove);
-        }
-        for q in &self.created {
-            f.push(*q);
-        }
-        Ok(())
+        Ok(removed || !self.created.is_empty())
     }
 }
 
