@@ -28,6 +28,9 @@ pub struct RunState {
     pub wall_seconds: f64,
     pub phase_seconds: [f64; 5],
     pub list_builds: u64,
+    /// Particle-steps at which the impermeability guard removed an inward velocity.
+    #[serde(default)]
+    pub wall_corrections: u64,
     /// ∫ q dt per body (tank walls last).
     pub heat_integral: Vec<f64>,
     /// Frames written so far (time, file), and rows of series.csv.

@@ -53,6 +53,8 @@ pub struct Integrator {
     pub last: DtLimits,
     pub u_max: f64,
     pub a_max: f64,
+    /// Particle-steps at which the impermeability guard acted (`walls::impermeable`).
+    pub wall_corrections: u64,
 }
 
 impl Integrator {
@@ -102,6 +104,7 @@ impl Integrator {
         if sc.terms.shifting {
             self.shift(s, sc);
         }
+        self.wall_corrections += crate::boundary::walls::impermeable(s);
         s.wrap_periodic();
         if let Some(ob) = &mut s.open {
             // crossings change kinds only; a removal renumbers the set

@@ -131,6 +131,7 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
         scheme.heat_integral = st.heat_integral.clone();
         scheme.phase_seconds = st.phase_seconds;
         scheme.list_builds = st.list_builds;
+        integ.wall_corrections = st.wall_corrections;
         if let Some(ob) = &mut scene.open {
             [ob.mass_in, ob.mass_out] = st.open_mass;
         }
@@ -156,6 +157,7 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
             wall_seconds: 0.0,
             phase_seconds: [0.0; 5],
             list_builds: 0,
+            wall_corrections: 0,
             heat_integral: Vec::new(),
             frames: Vec::new(),
             series_rows: 0,
@@ -206,6 +208,7 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
                 st.wall_seconds = wall0 + start.elapsed().as_secs_f64();
                 st.phase_seconds = scheme.phase_seconds;
                 st.list_builds = scheme.list_builds;
+                st.wall_corrections = integ.wall_corrections;
                 st.heat_integral = scheme.heat_integral.clone();
                 st.frames = out.frames().to_vec();
                 st.series_rows = out.rows();
@@ -369,6 +372,7 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
             "max_density_deviation": st.max_rho_dev,
             "max_mechanical_energy_rise_relative": st.max_energy_rise,
             "max_wall_penetration_dx": st.max_penetration / scene.dx,
+            "wall_velocity_corrections": integ.wall_corrections,
         },
     });
     if let (Some(h0), Some(h1)) = (st.heat0, crate::diagnostics::heat(&scene, t_ref)) {

@@ -721,3 +721,28 @@ interval = 0.1
     }
     insta::assert_snapshot!("dirichlet_cylinder", t);
 }
+
+/// The impermeability guard (`walls::impermeable`): a particle behind the cylinder's surface
+/// loses the inward part of its velocity and keeps the tangential part; one moving out, and
+/// one in the fluid, are left alone.
+#[test]
+fn impermeability_guard_removes_only_inward_velocity_behind_a_surface() {
+    let mut s = Scene::new(&Case::parse(&tank_text(0.05, 1.0, Some(([0.5, 0.5], 0.4)))).unwrap()).unwrap();
+    let (c, r) = ([0.5, 0.5], 0.2);
+    // three particles: behind the top of the surface moving in and sideways, behind it moving
+    // out, and in the fluid moving towards the body
+    let cases = [([c[0], c[1] + r - 0.01], [0.3, -1.0]), ([c[0], c[1] + r - 0.01], [0.3, 1.0]), ([c[0], c[1] + r + 0.05], [0.0, -1.0])];
+    for (k, (p, v)) in cases.iter().enumerate() {
+        s.fluid.x[k] = p[0];
+        s.fluid.y[k] = p[1];
+        s.fluid.vx[k] = v[0];
+        s.fluid.vy[k] = v[1];
+    }
+    let moved: Vec<[f64; 2]> = (0..s.fluid.len()).map(|i| [s.fluid.vx[i], s.fluid.vy[i]]).collect();
+    let n = thermosph::boundary::walls::impermeable(&mut s);
+    assert_eq!(n, 1, "exactly the inward particle behind the surface is corrected");
+    assert!((s.fluid.vx[0] - 0.3).abs() < 1e-12 && s.fluid.vy[0].abs() < 1e-12, "({}, {})", s.fluid.vx[0], s.fluid.vy[0]);
+    for i in 1..s.fluid.len() {
+        assert_eq!([s.fluid.vx[i], s.fluid.vy[i]], moved[i], "particle {i} changed");
+    }
+}

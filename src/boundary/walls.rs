@@ -299,3 +299,43 @@ impl Walls {
         s.temperature = tout;
     }
 }
+
+/// Impermeability guard (our choice): a fluid particle whose centre lies behind a wall or body
+/// surface loses the part of its velocity that points further in; returns how many particles
+/// it corrected. The ghost pressure of eq. 13 cannot carry a film one or two particles thick
+/// (the half support of ghosts below a particle with p ≈ 0 gives about half its weight), so
+/// such films sink slowly into the wall (`dam_break_cylinder` at Δx = 0.01 stopped at
+/// t = 1.70 s with a film on the cylinder 0.52Δx inside). Well-resolved flows never trigger
+/// it; the count is `wall_velocity_corrections` in summary.json.
+pub fn impermeable(s: &mut crate::scene::Scene) -> u64 {
+    let (dom, bodies) = (&s.case.domain, &s.bodies);
+    if dom.walls.is_empty() && bodies.is_empty() {
+        return 0;
+    }
+    let f = &mut s.fluid;
+    let fluid = crate::particles::Kind::Fluid as u8;
+    let kind = &f.kind;
+    f.vx.par_iter_mut()
+        .zip(f.vy.par_iter_mut())
+        .zip(f.x.par_iter().zip(f.y.par_iter()))
+        .enumerate()
+        .map(|(i, ((vx, vy), (x, y)))| {
+            if kind[i] != fluid {
+                return 0;
+            }
+            match crate::scene::nearest_wall(dom, bodies, [*x, *y]) {
+                Some((dist, n)) if dist < 0.0 => {
+                    let un = *vx * n[0] + *vy * n[1];
+                    if un < 0.0 {
+                        *vx -= un * n[0];
+                        *vy -= un * n[1];
+                        1
+                    } else {
+                        0
+                    }
+                }
+                _ => 0,
+            }
+        })
+        .sum()
+}
