@@ -18,9 +18,8 @@
 //! (positions jittered by 0.05Δx scatter it by 1·10⁻² about Γ0) and depends on the arrangement;
 //! without the tolerance the relaxation acts on that noise (hydrostatic tank at H/Δx = 20:
 //! pressure error 1.19% against 0.89% without the term; with d = 5·10⁻³, 0.91%). Next to a
-//! wall or body it stays off: a tension it draws there pulls particles through the ghosts,
-//! whose pressure is floored at 0 (dam_break_cylinder at Δx = 0.01 stopped at t = 1.69 s, a
-//! particle 0.50Δx inside the cylinder).
+//! wall or body it stays off (a choice: there Γ_i mixes the fluid with ghosts laid out
+//! otherwise, rings on bodies, a poorer volume measure; the dilution sits in the bulk).
 
 /// Default τ of the volume relaxation, in units of h/c0.
 pub const VOLUME_RELAXATION_TIME: f64 = 100.0;
