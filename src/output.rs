@@ -184,6 +184,18 @@ impl RunOutput {
         w.flush()
     }
 
+    /// Writes a small CSV table `name` (header `columns`, numbers as in `series.csv`).
+    pub fn write_table(&self, name: &str, columns: &[&str], rows: impl Iterator<Item = Vec<f64>>) -> io::Result<()> {
+        let mut w = BufWriter::new(fs::File::create(self.dir.join(name))?);
+        writeln!(w, "{}", columns.join(","))?;
+        for r in rows {
+            debug_assert_eq!(r.len(), columns.len());
+            let line: Vec<String> = r.iter().map(|v| format!("{}", Num(*v))).collect();
+            writeln!(w, "{}", line.join(","))?;
+        }
+        w.flush()
+    }
+
     pub fn write_summary(&self, summary: &serde_json::Value) -> io::Result<()> {
         fs::write(self.dir.join("summary.json"), serde_json::to_string_pretty(summary).unwrap() + "\n")
     }

@@ -395,11 +395,8 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
             // Nu = q'' D/(k ΔT) and q = π k ΔT: Nu = q'' π D/q
             let scale = std::f64::consts::PI * c.diameter / q / st.flux_rows as f64;
             let bw = 360.0 / NU_BINS as f64;
-            let mut text = String::from("theta_deg,nu\n");
-            for (k, s) in st.flux_sum.iter().enumerate() {
-                text.push_str(&format!("{},{}\n", (k as f64 + 0.5) * bw, s * scale));
-            }
-            std::fs::write(opts.out.join("nu_local.csv"), text).map_err(|e| e.to_string())?;
+            let rows = st.flux_sum.iter().enumerate().map(|(k, s)| vec![(k as f64 + 0.5) * bw, s * scale]);
+            out.write_table("nu_local.csv", &["theta_deg", "nu"], rows).map_err(|e| e.to_string())?;
         }
     }
     if let Some(e) = &failure {
