@@ -317,7 +317,8 @@ pub struct Physics {
     /// Energy equation (eq. 7).
     #[serde(default)]
     pub heat: bool,
-    /// Volume relaxation of the density outside F_s (module `scheme::continuity`).
+    /// Volume relaxation of the density where the support holds fluid only (outside F_s, no
+    /// ghost within 2h; module `scheme::continuity`).
     #[serde(default)]
     pub volume_relaxation: bool,
 }

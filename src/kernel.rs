@@ -75,6 +75,7 @@ impl Kernel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_relative_eq;
 
     #[test]
     fn lattice_sum_tends_to_one_with_the_neighbour_count() {
@@ -86,7 +87,6 @@ mod tests {
         let wide: f64 = (-10i64..=10).flat_map(|a| (-10i64..=10).map(move |b| (a, b))).map(|(a, b)| k.w(((a * a + b * b) as f64).sqrt() * 0.01)).sum::<f64>() * 1e-4;
         assert!((k.lattice_sum(0.01) - wide).abs() < 1e-14);
     }
-    use approx::assert_relative_eq;
 
     /// ∫ W dA = 1 by quadrature in polar coordinates.
     #[test]

@@ -44,8 +44,9 @@ fn lcg(s: &mut u64) -> f64 {
     (*s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
 }
 
-/// The δ-term alone (fluid at rest): dρ/dt = δ h c0 D_i.
-fn delta_rate(s: &mut Scene) -> Vec<f64> {
+/// dρ/dt of the scene at rest with the terms its case switches on (one term at a time here:
+/// the δ-term alone gives δ h c0 D_i, the volume relaxation alone its rate).
+fn density_rate(s: &mut Scene) -> Vec<f64> {
     let mut sc = Scheme::new(s);
     sc.evaluate(s, true).unwrap();
     sc.rates.iter().map(|r| r.drho).collect()
@@ -62,7 +63,7 @@ fn delta_term_damps_noise() {
     }
     let mean = s.fluid.rho.iter().sum::<f64>() / s.fluid.len() as f64;
     let var = |r: &[f64]| r.iter().map(|x| (x - mean).powi(2)).sum::<f64>();
-    let d = delta_rate(&mut s);
+    let d = density_rate(&mut s);
     // d/dt Σ(ρ − ρ̄)² = 2 Σ (ρ − ρ̄) dρ/dt < 0: the term is diffusive (SPEC §1 sign)
     let production: f64 = s.fluid.rho.iter().zip(&d).map(|(r, dr)| (r - mean) * dr).sum();
     assert!(production < 0.0, "the δ-term must dissipate density noise, got {production}");
@@ -81,7 +82,7 @@ fn delta_term_vanishes_for_a_linear_field() {
         s.fluid.rho[i] = rho0 * (1.0 + 0.01 * s.fluid.x[i] - 0.02 * s.fluid.y[i]);
         s.fluid.p[i] = s.eos.pressure(s.fluid.rho[i]);
     }
-    let d = delta_rate(&mut s);
+    let d = density_rate(&mut s);
     let scale = s.case.numerics.delta * s.kernel.h * s.eos.c0 * rho0 * 0.02 / s.kernel.h;
     // ψ_ij vanishes with the renormalised gradient, at the block's edges as well
     let worst = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
@@ -98,7 +99,7 @@ fn relaxation_rate(rho: f64, mass_factor: f64) -> (Scene, Vec<f64>) {
         s.fluid.p[i] = s.eos.pressure(rho);
         s.fluid.mass[i] = m;
     }
-    let d = delta_rate(&mut s);
+    let d = density_rate(&mut s);
     (s, d)
 }
 

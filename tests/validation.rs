@@ -128,11 +128,16 @@ fn hydrostatic_tank_at_rest() {
     hydrostatic(40, 20.0);
 }
 
+/// The block-onto-pool case (`tests/cases/block_onto_pool.toml`).
+fn block_onto_pool_case() -> thermosph::case::Case {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/cases/block_onto_pool.toml")).unwrap();
+    thermosph::case::Case::parse(&text).unwrap()
+}
+
 /// Mean height of the fluid particles and mean interior kernel sum after `t_end` of the block
 /// falling onto a pool, with the volume relaxation on or off.
 fn block_onto_pool(relaxation: bool, t_end: f64) -> (f64, f64) {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/cases/block_onto_pool.toml")).unwrap();
-    let mut case = thermosph::case::Case::parse(&text).unwrap();
+    let mut case = block_onto_pool_case();
     case.physics.volume_relaxation = relaxation;
     case.output.t_end = t_end;
     case.output.frame_every = 0;
@@ -154,7 +159,7 @@ fn block_onto_pool(relaxation: bool, t_end: f64) -> (f64, f64) {
 #[test]
 fn merging_free_surfaces_keep_the_water_volume() {
     let (ymean, ks) = block_onto_pool(true, 2.0);
-    let case = thermosph::case::Case::parse(&std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/cases/block_onto_pool.toml")).unwrap()).unwrap();
+    let case = block_onto_pool_case();
     let gamma0 = thermosph::kernel::Kernel::new(case.numerics.h_over_dx * case.numerics.dx).lattice_sum(case.numerics.dx);
     let tol = case.numerics.volume_tolerance;
     eprintln!("block onto pool, t = 2 s: mean height {ymean:.4} m (exact 0.2), interior kernel sum {ks:.4} (lattice {gamma0:.4})");

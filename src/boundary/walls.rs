@@ -313,7 +313,7 @@ pub fn impermeable(s: &mut crate::scene::Scene) -> u64 {
         return 0;
     }
     let f = &mut s.fluid;
-    let fluid = crate::particles::Kind::Fluid as u8;
+    let fluid = Kind::Fluid as u8;
     let kind = &f.kind;
     f.vx.par_iter_mut()
         .zip(f.vy.par_iter_mut())
