@@ -38,3 +38,35 @@ def test_a_sloping_surface_is_followed_column_by_column():
     p = 1000 * 9.81 * (top - y)
     e2, _, _ = hc.hydrostatic_error(x, y, p, 1000.0, 9.81, dx, 0.04)
     assert e2 < 1e-12
+
+
+def of_column(h=0.01, width=1.0, height=0.5, depth=0.3):
+    """Cell centres of a uniform mesh, alpha (water below `depth`), the alpha = 0.5 points."""
+    xs = np.arange(0.5 * h, width, h)
+    ys = np.arange(0.5 * h, height, h)
+    cx, cy = (a.ravel() for a in np.meshgrid(xs, ys))
+    alpha = (cy < depth).astype(float)
+    surface = [(x, depth) for x in xs]
+    return cx, cy, np.full(cx.size, h * h), alpha, surface
+
+
+def test_openfoam_hydrostatic_field_under_a_weighty_air_has_no_error():
+    cx, cy, vol, alpha, surface = of_column()
+    # water below 0.3, air of density 1 above it, p = 0 at the top (y = 0.5)
+    p = np.where(cy < 0.3, 1.0 * 9.81 * 0.2 + 1000 * 9.81 * (0.3 - cy), 1.0 * 9.81 * (0.5 - cy))
+    e2, emax, n = hc.openfoam_error(cx, cy, vol, p, alpha, surface, 1000.0, 9.81, 0.02, 0.04)
+    assert e2 < 1e-12 and emax < 1e-12
+    assert n == 100 * np.count_nonzero(np.arange(0.005, 0.3, 0.01) < 0.26 - 1e-12)
+
+
+def test_openfoam_wave_pressure_is_measured_against_the_local_surface():
+    cx, cy, vol, alpha, surface = of_column()
+    p = np.where(cy < 0.3, 1000 * 9.81 * (0.3 - cy) * (1.0 + 0.05 * np.sin(2 * np.pi * cx)), 0.0)
+    e2, emax, _ = hc.openfoam_error(cx, cy, vol, p, alpha, surface, 1000.0, 9.81, 0.02, 0.04)
+    # relative L2 of 0.05 sin(2πx) over whole periods: 0.05/√2
+    assert abs(e2 - 0.05 / np.sqrt(2)) < 1e-3 and abs(emax - 0.05) < 1e-3
+
+
+def test_motion_of_the_water():
+    m = hc.motion([3.0, 0.0], [4.0, 0.0], [1.0, 3.0])
+    assert m["max_speed"] == 5.0 and abs(m["rms_speed"] - 2.5) < 1e-12 and abs(m["kinetic_energy"] - 12.5) < 1e-12
