@@ -278,6 +278,19 @@ def markdown(result, sph, refs):
             lines.append(f"| {label} | {_fmt(d['rms'])} | {rel} | "
                          f"{_fmt(d['max'])} | {_fmt(d['mean'])} |")
         lines.append("")
+    costs = [(s["label"], s["summary"]) for s in sph if s["summary"]]
+    if costs:
+        lines.append("## Cost of the SPH runs (summary.json)")
+        lines.append("")
+        lines.append("| SPH run | D/Δx | fluid particles | steps | t_end | wall time (s) | threads | particle-steps/s |")
+        lines.append("|---|---|---|---|---|---|---|---|")
+        for label, sm in costs:
+            dx = sm.get("dx")
+            res = f"{1.0 / dx:.0f}" if common.finite(dx) and dx > 0 else "–"
+            lines.append(f"| {label} | {res} | {sm.get('particles', '–')} | {sm.get('steps', '–')} | "
+                         f"{_fmt(sm.get('t_end'))} | {_fmt(sm.get('wall_seconds'))} | {sm.get('threads', '–')} | "
+                         f"{_fmt(sm.get('particle_steps_per_second'), 3)} |")
+        lines.append("")
     for q, e in result["quantities"].items():
         if e["literature_note"]:
             lines.append(f"- {LABELS[q]}: {e['literature_note']}")

@@ -67,6 +67,10 @@ def test_compare_end_to_end_known_errors(tmp_path):
     assert d["mean"] < 0
     md = (out / "comparison.md").read_text()
     assert "+5.0%" in md and "-5.0%" in md and "OpenFOAM fine" in md
+    # the cost row of the run, from its summary.json
+    s = common.read_summary(str(sph))
+    assert f"| {label} | {1 / s['dx']:.0f} | {s['particles']} | {s['steps']} |" in md
+    assert f"{s['particle_steps_per_second']:.3g} |" in md
     assert "recirculation" not in md.lower() or "L/D" not in md
 
 
