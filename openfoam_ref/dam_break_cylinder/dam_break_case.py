@@ -1,12 +1,20 @@
 #!/usr/bin/env python3
-"""Write an interFoam case directory for one of the thermosph dam-break scenes (SPEC §2.2-2.3).
+"""Write an interFoam case directory for one of the thermosph dam-break scenes (SPEC §2.2-2.3,
+and the plain dam break of SPEC §3).
 
-Scenes (tank 3.0 m x 2.0 m, water column 1.0 m x 0.6 m in the lower left corner, obstacles
-heated to 1000 K, water at 300 K):
+Heated scenes (tank 3.0 m x 2.0 m, water column 1.0 m x 0.6 m in the lower left corner,
+obstacles heated to 1000 K, water at 300 K):
 
     cylinder            one cylinder D = 0.2 m at (1.5, 0.2)
     two_cylinders       cylinders at (1.5, 0.2) and (1.9, 0.2)
     cylinder_square     cylinder at (1.5, 0.2) + square of side 0.2 centred at (1.9, 0.2)
+
+Plain scene (cases/dam_break.toml, Martin & Moyce 1952): no bodies, no heat; tank 4a x 3a,
+water column a x 2a, a = 0.146 m; time t* = t sqrt(2g/a) (L_ref = a/2), the T of Martin &
+Moyce; uniform mesh of spacing h = a/N, N = 20, 40, 80 (coarse, medium, fine; smoke 10);
+fields written every 0.005 s (the SPH output interval) to t = 0.3 s (T = 3.48).
+
+    plain               the SPH `dam_break` case
 
 Mesh: Cartesian, built by OpenFOAM's own tools from a script with one resolution parameter h
 (the background spacing): blockMesh (uniform h over the tank, one cell thick, `empty` front and
@@ -85,35 +93,58 @@ NU_A = 1.48e-5
 TRANSPORTED = ("thetaW", "thetaM", "alphaTheta", "theta")   # scalarTransport fields
 DAIR_FRACTION = 1.0e-5                  # floor of the water-route diffusivity (air), of rho kappa
 SPAN = 1.0                              # mesh thickness in z (m): integrals are per metre
-TANK = (3.0, 2.0)
-COLUMN = (1.0, 0.6)
+A_PLAIN = 0.146                         # column width a of the plain dam break (m)
+TANK = {"heated": (3.0, 2.0), "plain": (4 * A_PLAIN, 3 * A_PLAIN)}
+COLUMN = {"heated": (1.0, 0.6), "plain": (A_PLAIN, 2 * A_PLAIN)}
+L_REF = {"heated": L_WY, "plain": A_PLAIN / 2}   # t* = t sqrt(g / L_REF)
+WRITE_DT = {"heated": 0.02, "plain": 0.005}      # field writes (s), also at every t*
 R_CYL = 0.1
 HALF_SQ = 0.1
 
-MESHES = {"coarse": 1.0 / 40.0, "medium": 1.0 / 60.0, "fine": 1.0 / 80.0,
-          # very coarse level for the smoke test only
-          "smoke": 1.0 / 20.0}
+MESHES = {"heated": {"coarse": 1.0 / 40.0, "medium": 1.0 / 60.0, "fine": 1.0 / 80.0,
+                     # very coarse level for the smoke test only
+                     "smoke": 1.0 / 20.0},
+          "plain": {"coarse": A_PLAIN / 20, "medium": A_PLAIN / 40, "fine": A_PLAIN / 80,
+                    "smoke": A_PLAIN / 10}}
+MESH_NAMES = sorted(MESHES["heated"])
 
 SCENES = {
     "cylinder": [("cylinder", (1.5, 0.2))],
     "two_cylinders": [("cylinder", (1.5, 0.2)), ("cylinder", (1.9, 0.2))],
     "cylinder_square": [("cylinder", (1.5, 0.2)), ("square", (1.9, 0.2))],
+    "plain": [],
 }
 CASE_NAMES = {"dam_break_cylinder": "cylinder",
               "dam_break_two_cylinders": "two_cylinders",
-              "dam_break_cylinder_square": "cylinder_square"}
+              "dam_break_cylinder_square": "cylinder_square",
+              "dam_break": "plain"}
 T_STARS = {"cylinder": [2.43, 4.04, 5.82, 6.79, 8.90, 47.63],
            "two_cylinders": [2.43, 4.04, 5.82, 6.79],
-           "cylinder_square": [2.43, 4.04, 5.82, 6.79]}
+           "cylinder_square": [2.43, 4.04, 5.82, 6.79],
+           "plain": []}                # plain: one run, field writes every 0.005 s exactly
+T_END = {"plain": 0.3}                          # default end time (s), where not T_STAR_END
 T_STAR_END = {"cylinder": 8.90, "two_cylinders": 6.79, "cylinder_square": 6.79}
 
 
-def t_of_tstar(ts):
-    return ts / math.sqrt(G / L_WY)
+def kind(scene):
+    """"plain" (no bodies, no heat) or "heated": selects TANK, COLUMN, L_REF, WRITE_DT, MESHES."""
+    return "plain" if scene == "plain" else "heated"
 
 
-def tstar_of_t(t):
-    return t * math.sqrt(G / L_WY)
+def heated(scene):
+    return kind(scene) == "heated"
+
+
+def t_of_tstar(ts, scene="cylinder"):
+    return ts / math.sqrt(G / L_REF[kind(scene)])
+
+
+def tstar_of_t(t, scene="cylinder"):
+    return t * math.sqrt(G / L_REF[kind(scene)])
+
+
+def default_t_end(scene):
+    return T_END[scene] if scene in T_END else t_of_tstar(T_STAR_END[scene], scene)
 
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -148,11 +179,15 @@ class Mesh:
         self.scene = scene
         self.h = h
         self.obstacles = SCENES[scene]
+        self.tank = TANK[kind(scene)]
 
     def nxy(self):
-        return int(round(TANK[0] / self.h)), int(round(TANK[1] / self.h))
+        return int(round(self.tank[0] / self.h)), int(round(self.tank[1] / self.h))
 
     def boxes(self):
+        """The two refinement boxes (none without obstacles)."""
+        if not self.obstacles:
+            return []
         xs = [c[0] for _, c in self.obstacles]
         x0, x1 = min(xs) - 0.1, max(xs) + 0.1
         y0, y1 = 0.1, 0.3
@@ -165,14 +200,13 @@ class Mesh:
     def cells_estimate(self):
         nx, ny = self.nxy()
         n = nx * ny
-        (a0, _, a1, a3), (b0, _, b1, b3) = self.boxes()
-        n += 3 * (a1 - a0) * a3 / self.h ** 2
-        n += 3 * (b1 - b0) * b3 / (self.h / 2) ** 2
+        for lev, (x0, _, x1, y1) in enumerate(self.boxes()):
+            n += 3 * (x1 - x0) * y1 / (self.h / 2 ** lev) ** 2
         return int(n)
 
     def block_mesh_dict(self):
         nx, ny = self.nxy()
-        Lx, Ly = TANK
+        Lx, Ly = self.tank
         out = [header(self.scene, self.h, "dictionary", "system", "blockMeshDict")]
         out.append("""scale 1;
 vertices
@@ -195,9 +229,8 @@ mergePatchPairs ();
 
     def topo_set_dicts(self):
         """topoSetDict files: refine1, refine2, and one per obstacle (cells to keep)."""
-        b1, b2 = self.boxes()
         d = {}
-        for name, (x0, y0, x1, y1) in (("refine1", b1), ("refine2", b2)):
+        for name, (x0, y0, x1, y1) in zip(("refine1", "refine2"), self.boxes()):
             d[name] = """actions
 (
     { name r; type cellSet; action new; source boxToCell;
@@ -222,7 +255,7 @@ mergePatchPairs ();
     def mesh_script(self):
         lines = ["#!/bin/sh", "# written by dam_break_case.py: build the mesh of this case", "set -e",
                  "blockMesh > log.blockMesh 2>&1"]
-        for lev in ("refine1", "refine2"):
+        for lev in ("refine1", "refine2")[:len(self.boxes())]:
             lines.append("topoSet -dict system/topoSetDict.%s > log.topoSet.%s 2>&1" % (lev, lev))
             lines.append("refineMesh -dict system/refineMeshDict -overwrite > log.refineMesh.%s 2>&1" % lev)
         for b in range(len(self.obstacles)):
@@ -249,8 +282,27 @@ def field_file(scene, h, cls, obj, dims, internal, bcs):
     return s + "}\n"
 
 
+WATER_VOLUME_FO = """    waterVolume
+    {
+        // int alpha.water dV at every step (the water's volume, m^3 over the span)
+        type            volFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      all;
+        operation       volIntegrate;
+        fields          (alpha.water);
+        writeFields     false;
+        executeControl  timeStep;
+        writeControl    timeStep;
+        log             false;
+    }
+"""
+
+
 def controls(scene, nbody, max_co):
-    bodies = " ".join("body%d" % b for b in range(nbody))
+    """The function objects of the case: for the plain scene only the water volume; for the
+    heated scenes the temperature routes, heat flows and forces."""
+    if not heated(scene):
+        return [WATER_VOLUME_FO]
     fo = []
     # Reference route: the water's heat. theta carried with the water only:
     #   d(rhoWater theta)/dt + div(rhoPhiWater theta) = div(DthetaW grad theta)
@@ -651,7 +703,8 @@ writeMesh       false;
     write(os.path.join(case_dir, "mesh.sh"), m.mesh_script())
     os.chmod(os.path.join(case_dir, "mesh.sh"), 0o755)
     if t_end is None:
-        t_end = t_of_tstar(T_STAR_END[scene])
+        t_end = default_t_end(scene)
+    tank = TANK[kind(scene)]
     fo = controls(scene, nbody, max_co)
     write(os.path.join(case_dir, "system/controlDict"),
           header(scene, h, "dictionary", "system", "controlDict") + """
@@ -662,7 +715,7 @@ stopAt          endTime;
 endTime         %.10g;
 deltaT          1e-4;
 writeControl    adjustable;
-writeInterval   0.02;
+writeInterval   %g;
 purgeWrite      0;
 writeFormat     ascii;
 writePrecision  8;
@@ -684,7 +737,7 @@ DebugSwitches
 functions
 {
 %s}
-""" % (t_end, max_co, max_co, "".join(fo)))
+""" % (t_end, WRITE_DT[kind(scene)], max_co, max_co, "".join(fo)))
     write(os.path.join(case_dir, "system/fvSchemes"),
           header(scene, h, "dictionary", "system", "fvSchemes") + """
 ddtSchemes      { default Euler; }
@@ -762,13 +815,13 @@ PIMPLE
     nOuterCorrectors    1;
     nCorrectors         3;
     nNonOrthogonalCorrectors 0;
-    pRefPoint           (0.05 1.95 0.5);
+    pRefPoint           (%.10g %.10g 0.5);
     pRefValue           0;
 }
 
 relaxationFactors { equations { ".*" 1; } }
 
-""")
+""" % (tank[0] / 60, tank[1] * 0.975))   # in the air near the top left corner
     write(os.path.join(case_dir, "system/setFieldsDict"),
           header(scene, h, "dictionary", "system", "setFieldsDict") + """
 defaultFieldValues ( volScalarFieldValue alpha.water 0 );
@@ -780,7 +833,7 @@ regions
         fieldValues ( volScalarFieldValue alpha.water 1 );
     }
 );
-""" % COLUMN)
+""" % COLUMN[kind(scene)])
     write(os.path.join(case_dir, "constant/transportProperties"),
           header(scene, h, "dictionary", "constant", "transportProperties") + """
 phases (water air);
@@ -806,6 +859,9 @@ sigma 0;
     write(os.path.join(case_dir, "0.orig/alpha.water"), field_file(
         scene, h, "volScalarField", "alpha.water", "[0 0 0 0 0 0 0]", "uniform 0",
         [("walls", ["type zeroGradient;"])] + [(b, ["type zeroGradient;"]) for b in bodies] + [fb]))
+    if not heated(scene):
+        return {"scene": scene, "h": h, "a_over_h": A_PLAIN / h, "max_co": max_co,
+                "cells_estimate": m.cells_estimate(), "n_bodies": 0, "t_end": t_end}
     body_bc = ["type exprMixed;", "value uniform 0;", 'valueExpr "1";',
                'gradientExpr "0";', 'fractionExpr "pos(alpha.water - 0.99)";']
     write(os.path.join(case_dir, "0.orig/alphaTheta"), field_file(
@@ -829,11 +885,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("case_dir")
     ap.add_argument("--scene", choices=sorted(SCENES), required=True)
-    ap.add_argument("--mesh", default="coarse", choices=sorted(MESHES))
+    ap.add_argument("--mesh", default="coarse", choices=MESH_NAMES)
     ap.add_argument("--t-end", type=float, default=None)
     ap.add_argument("--max-co", type=float, default=0.5)
     a = ap.parse_args(argv)
-    info = write_case(a.case_dir, a.scene, MESHES[a.mesh], a.t_end, a.max_co)
+    info = write_case(a.case_dir, a.scene, MESHES[kind(a.scene)][a.mesh], a.t_end, a.max_co)
     import json
     info["mesh"] = a.mesh
     with open(os.path.join(a.case_dir, "case_info.json"), "w") as f:

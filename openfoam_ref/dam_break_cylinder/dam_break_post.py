@@ -33,6 +33,13 @@ before that route existed are extracted with the mixture route thetaM, metrics.j
 Heat balance: heat_content(t_end) - heat_content(0) against int_0^t_end sum_b q_b dt
 (trapezoidal rule over the time steps; the rectangle rule of the implicit step is also given);
 the same for heat_total, and for the cross-check routes M (thetaM), A (alphaTheta) and B (theta).
+
+The plain dam break (scene "plain", no bodies, no heat; extract_plain) has only
+  front_x         = the same definition with the band y_c <= FRONT_BAND_PLAIN = 0.1 a (14.6 mm:
+                    2h of the SPH run at a/dx = 40), capped at the far wall x = 4a
+  front_x_any_height = the same over all cells (no band): the furthest water at any height
+  water_area, water_area_alpha_lt_half (at every field write, every 0.005 s), and the water
+  volume at every step (waterVolume function object) for its conservation.
 """
 import argparse
 import csv
@@ -48,6 +55,7 @@ sys.path.insert(0, HERE)
 import dam_break_case as dbc  # noqa: E402
 
 FRONT_BAND = 0.05
+FRONT_BAND_PLAIN = 0.1 * dbc.A_PLAIN     # plain dam break: 2h of the SPH run at a/dx = 40
 FRONT_T_STARS = (0.5, 1.0, 1.5, 2.0)   # before the surge reaches the right wall (t* ~ 2.4)
 DT_SCALE = dbc.T_BODY - dbc.T_REF                       # 700 K
 HEAT_SCALE = dbc.RHO_W * dbc.CP_W * DT_SCALE / dbc.SPAN   # J/m per unit int e dV
@@ -151,7 +159,7 @@ def execution_times(case_dir):
 
 # ---------------------------------------------------------------------------- geometry
 class CaseMesh:
-    def __init__(self, case_dir):
+    def __init__(self, case_dir, band=FRONT_BAND):
         self.case_dir = case_dir
         self.C = [c[:2] for c in read_field(os.path.join(case_dir, "0/C"))]
         self.n = len(self.C)
@@ -160,18 +168,20 @@ class CaseMesh:
         pm = os.path.join(case_dir, "constant/polyMesh")
         self.owner = read_label_list(os.path.join(pm, "owner"))
         self.neigh = read_label_list(os.path.join(pm, "neighbour"))
-        self.band = [i for i, c in enumerate(self.C) if c[1] <= FRONT_BAND]
+        self.band = [i for i, c in enumerate(self.C) if c[1] <= band]
 
 
-def front_x(mesh, alpha):
+def front_x(mesh, alpha, x_max=dbc.TANK["heated"][0], cells=None):
+    """The largest x_c + (alpha_c - 0.5) dx_c over the cells (default: the floor band) with
+    alpha_c >= 0.5, at most x_max."""
     best = 0.0
-    for i in mesh.band:
+    for i in (mesh.band if cells is None else cells):
         a = alpha[i]
         if a >= 0.5:
             x = mesh.C[i][0] + (min(a, 1.0) - 0.5) * mesh.dx[i]
             if x > best:
                 best = x
-    return min(best, dbc.TANK[0])
+    return min(best, x_max)
 
 
 def surface_points(mesh, alpha, level=0.5):
@@ -221,7 +231,7 @@ def snapshot_dirs(case_dir, scene):
     td = time_dirs(case_dir)
     out = []
     for ts in dbc.T_STARS[scene]:
-        t = dbc.t_of_tstar(ts)
+        t = dbc.t_of_tstar(ts, scene)
         for tt, d in td:
             if abs(tt - t) < 1e-6:
                 out.append((ts, tt, d))
@@ -316,7 +326,81 @@ def write_csv(path, cols, rows, fmt="%.8g"):
             w.writerow([(fmt % r[c]) if isinstance(r.get(c), float) else r.get(c, "") for c in cols])
 
 
+def write_surfaces(res_dir, surfaces):
+    """free_surface_tstar_<t*>.csv (x, y) for {t*: [(x, y)]}."""
+    for ts, pts in surfaces.items():
+        with open(os.path.join(res_dir, "free_surface_tstar_%.2f.csv" % ts), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["x", "y"])
+            for x, y in pts:
+                w.writerow(["%.6g" % x, "%.6g" % y])
+
+
+def front_at_t_stars(rows, t_stars, key="front_x"):
+    """{"%.1f" % t*: rows' key interpolated linearly in t*} for the t* inside the rows."""
+    fr = {}
+    for ts in t_stars:
+        for r0, r1 in zip(rows[:-1], rows[1:]):
+            if r0["t_star"] <= ts <= r1["t_star"]:
+                w = (ts - r0["t_star"]) / (r1["t_star"] - r0["t_star"])
+                fr["%.1f" % ts] = r0[key] + w * (r1[key] - r0[key])
+                break
+    return fr
+
+
+def extract_plain(case_dir, res_dir, scene, case, mesh_name):
+    """The plain dam break (no bodies, no heat): series.csv (t, t_star = T, front_x,
+    front_x_any_height, water_area, water_area_alpha_lt_half) at every field write (and the
+    alpha = 0.5 points at each t* of T_STARS, if any), metrics.json."""
+    os.makedirs(res_dir, exist_ok=True)
+    info = json.load(open(os.path.join(case_dir, "case_info.json")))
+    m = CaseMesh(case_dir, FRONT_BAND_PLAIN)
+    x_max = dbc.TANK["plain"][0]
+    every = range(m.n)
+    rows, surfaces = [], {}
+    snaps = dict((d, ts) for ts, _, d in snapshot_dirs(case_dir, scene))
+    for t, d in time_dirs(case_dir):
+        alpha = read_field(os.path.join(case_dir, d, "alpha.water"), m.n)
+        st = field_stats(m, alpha, [0.0] * m.n)
+        rows.append({"t": t, "t_star": dbc.tstar_of_t(t, scene), "front_x": front_x(m, alpha, x_max),
+                     "front_x_any_height": front_x(m, alpha, x_max, every),
+                     "water_area": st["water_area"],
+                     "water_area_alpha_lt_half": st["water_area_alpha_lt_half"]})
+        if d in snaps:
+            surfaces[snaps[d]] = surface_points(m, alpha)
+    if not rows:
+        raise SystemExit("dam_break_post: no field directories in %s" % case_dir)
+    write_csv(os.path.join(res_dir, "series.csv"), list(rows[0]), rows)
+    write_surfaces(res_dir, surfaces)
+    vol = [v[0] for _, v in read_fo_dat(case_dir, "waterVolume")]
+    exe, clock, nsteps = execution_times(case_dir)
+    t_end = rows[-1]["t"]
+    metrics = {
+        "case": case, "scene": scene, "mesh": mesh_name, "h": info.get("h"),
+        "a_over_h": info.get("a_over_h"), "cells": m.n,
+        "execution_time_s": exe, "clock_time_s": clock, "time_steps": nsteps,
+        "t_end": t_end, "t_star_end": dbc.tstar_of_t(t_end, scene),
+        "solver": "interFoam (OpenFOAM v1912), laminar, Euler, PISO (1 outer, 3 correctors, "
+                  "no momentum predictor), MULES with interface compression cAlpha 1 "
+                  "(vanLeer alpha, linearUpwind U), adjustable time step at maxCo = maxAlphaCo "
+                  "= %s; no surface tension" % info.get("max_co", 0.5),
+        "fluids": {"water": {"rho": dbc.RHO_W, "nu": dbc.NU_W},
+                   "air": {"rho": dbc.RHO_A, "nu": dbc.NU_A}, "g": dbc.G},
+        "geometry": {"a": dbc.A_PLAIN, "tank": dbc.TANK["plain"], "column": dbc.COLUMN["plain"],
+                     "walls": "closed, noSlip, fixedFluxPressure, alpha zeroGradient"},
+        "front": "largest x_c + (alpha_c - 0.5) dx_c over cells with alpha_c >= 0.5 and centre "
+                 "y_c <= front_band_m, at most 4a",
+        "front_band_m": FRONT_BAND_PLAIN,
+        "water_volume_change": (vol[-1] - vol[0]) / vol[0] if vol else None,
+        "front_x_at_t_star": front_at_t_stars(rows, (1.0, 2.0, 3.0)),
+    }
+    json.dump(metrics, open(os.path.join(res_dir, "metrics.json"), "w"), indent=1)
+    return metrics
+
+
 def extract(case_dir, res_dir, scene, case, mesh_name):
+    if not dbc.heated(scene):
+        return extract_plain(case_dir, res_dir, scene, case, mesh_name)
     os.makedirs(res_dir, exist_ok=True)
     nbody = len(dbc.SCENES[scene])
     info = json.load(open(os.path.join(case_dir, "case_info.json")))
@@ -374,12 +458,7 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
     write_csv(os.path.join(res_dir, "series_steps.csv"), step_cols,
               [steps[i] for i in sorted(keep)])
 
-    for ts, pts in surfaces.items():
-        with open(os.path.join(res_dir, "free_surface_tstar_%.2f.csv" % ts), "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(["x", "y"])
-            for x, y in pts:
-                w.writerow(["%.6g" % x, "%.6g" % y])
+    write_surfaces(res_dir, surfaces)
 
     gained, trap, rect = heat_balance(steps, nbody)
     gained_tot, trap_tot, _ = heat_balance(steps, nbody, key="heat_total")
@@ -458,14 +537,7 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
                 snap["%.2f" % ts] = {"front_x": r["front_x"], "t_mean": r["t_mean"],
                                      "t_max": r["t_max"], "heat_content": r["heat_content"]}
     metrics["at_t_star"] = snap
-    fr = {}
-    for ts in FRONT_T_STARS:
-        for r0, r1 in zip(rows[:-1], rows[1:]):
-            if r0["t_star"] <= ts <= r1["t_star"]:
-                w = (ts - r0["t_star"]) / (r1["t_star"] - r0["t_star"])
-                fr["%.1f" % ts] = r0["front_x"] + w * (r1["front_x"] - r0["front_x"])
-                break
-    metrics["front_x_at_t_star"] = fr
+    metrics["front_x_at_t_star"] = front_at_t_stars(rows, FRONT_T_STARS)
     json.dump(metrics, open(os.path.join(res_dir, "metrics.json"), "w"), indent=1)
     return metrics
 
@@ -478,8 +550,8 @@ def main(argv=None):
     ap.add_argument("--mesh", required=True)
     a = ap.parse_args(argv)
     m = extract(a.work_dir, a.results_dir, dbc.CASE_NAMES[a.case], a.case, a.mesh)
-    print(json.dumps({k: m[k] for k in ("cells", "execution_time_s", "heat_balance_error",
-                                        "heat_air_max_fraction")}))
+    print(json.dumps({k: m.get(k) for k in ("cells", "execution_time_s", "heat_balance_error",
+                                            "heat_air_max_fraction")}))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Run one dam-break reference case (standard library only; called by CASE/run_case.sh).
 
-    run_dam_break.py --case dam_break_cylinder --mesh coarse|medium|fine|smoke
+    run_dam_break.py --case dam_break_cylinder|dam_break|... --mesh coarse|medium|fine|smoke
                      [--t-end T | --t-star-end TS] [--resume] [--max-co C] [--no-vtk]
                      [--extract-only]
 
@@ -10,8 +10,8 @@ $OF_RESULTS_ROOT/CASE/MESH/ (default openfoam_ref/results/).
 
 The run is split into segments that end exactly at the paper's t* values (and at t_end):
 each segment restarts interFoam from the latest time directory with endTime = the next stop
-and a write interval (about 0.02 s) that divides the segment, so that a field directory exists
-at every t*. An interrupted run is continued with --resume (startFrom latestTime).
+and a write interval (about 0.02 s; 0.005 s for the plain dam break) that divides the segment,
+so that a field directory exists at every t*. An interrupted run is continued with --resume (startFrom latestTime).
 """
 import argparse
 import glob
@@ -26,8 +26,6 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import dam_break_case as dbc  # noqa: E402
 import dam_break_post as post  # noqa: E402
-
-WRITE_DT = 0.02
 
 
 def log(msg):
@@ -94,7 +92,7 @@ def restore_transported(case_dir, tdir):
 
 
 def stops(scene, t_end):
-    ts = [dbc.t_of_tstar(s) for s in dbc.T_STARS[scene]]
+    ts = [dbc.t_of_tstar(s, scene) for s in dbc.T_STARS[scene]]
     out = [t for t in ts if t < t_end - 1e-9]
     out.append(t_end)
     return out
@@ -103,7 +101,7 @@ def stops(scene, t_end):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES))
-    ap.add_argument("--mesh", required=True, choices=sorted(dbc.MESHES))
+    ap.add_argument("--mesh", required=True, choices=dbc.MESH_NAMES)
     ap.add_argument("--t-end", type=float, default=None, help="simulated end time (s)")
     ap.add_argument("--t-star-end", type=float, default=None,
                     help="end time as t* (e.g. 47.63 for the calm state of the single cylinder)")
@@ -119,8 +117,12 @@ def main(argv=None):
     res_root = os.environ.get("OF_RESULTS_ROOT", os.path.join(ref_dir, "results"))
     wd = os.path.join(work_root, "%s-%s" % (a.case, a.mesh))
     rd = os.path.join(res_root, a.case, a.mesh)
-    t_end = a.t_end if a.t_end is not None else dbc.t_of_tstar(
-        a.t_star_end if a.t_star_end is not None else dbc.T_STAR_END[scene])
+    if a.t_end is not None:
+        t_end = a.t_end
+    elif a.t_star_end is not None:
+        t_end = dbc.t_of_tstar(a.t_star_end, scene)
+    else:
+        t_end = dbc.default_t_end(scene)
 
     if not a.extract_only:
         fresh = not (a.resume and os.path.isfile(os.path.join(wd, "constant/polyMesh/owner")))
@@ -128,7 +130,7 @@ def main(argv=None):
             if os.path.isdir(wd):
                 shutil.rmtree(wd)
             os.makedirs(wd)
-            info = dbc.write_case(wd, scene, dbc.MESHES[a.mesh], t_end, a.max_co)
+            info = dbc.write_case(wd, scene, dbc.MESHES[dbc.kind(scene)][a.mesh], t_end, a.max_co)
             info.update(mesh=a.mesh, case=a.case)
             json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
             log("%s %s: meshing in %s" % (a.case, a.mesh, wd))
@@ -150,17 +152,18 @@ def main(argv=None):
                 restored = restore_transported(wd, td[-1][1])
                 if restored:
                     log("restart at %s: %s from the end-of-step copies" % (td[-1][1], " ".join(restored)))
-            n = max(1, int(round((stop - latest) / WRITE_DT)))
+            n = max(1, int(round((stop - latest) / dbc.WRITE_DT[dbc.kind(scene)])))
             set_control(wd, stop, (stop - latest) / n)
-            log("interFoam %.6f -> %.6f (t* %.3f), %d writes" % (latest, stop, dbc.tstar_of_t(stop), n))
+            log("interFoam %.6f -> %.6f (t* %.3f), %d writes" % (latest, stop, dbc.tstar_of_t(stop, scene), n))
             run(["interFoam"], wd, "log.interFoam", append=True)
         open(os.path.join(wd, "run_complete"), "w").write("%.10g\n" % t_end)
         if not a.no_vtk:
-            snaps = post.snapshot_dirs(wd, scene)
-            if snaps:
-                names = ",".join(d for _, _, d in snaps)
-                run(["foamToVTK", "-time", names, "-fields", "(alpha.water U p p_rgh thetaW thetaM)"],
-                    wd, "log.foamToVTK")
+            # the snapshots at the paper's t*; a scene without them: the final time
+            names = ",".join(d for _, _, d in post.snapshot_dirs(wd, scene)) \
+                or time_dirs(wd)[-1][1]
+            if names:
+                fields = "alpha.water U p p_rgh" + (" thetaW thetaM" if dbc.heated(scene) else "")
+                run(["foamToVTK", "-time", names, "-fields", "(%s)" % fields], wd, "log.foamToVTK")
     log("extracting observables into %s" % rd)
     post.extract(wd, rd, scene, a.case, a.mesh)
     log("done")

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Smoke test of the dam-break references: each of the three scenes on the very coarse `smoke`
-# mesh (h = 0.05 m, 0.0125 m at the obstacles) to t = 0.62 s (just past t* = 2.43, so that
-# one snapshot, its VTK and free-surface contour are written), in a temporary directory (the
-# committed results are not touched). Checks the outputs and that heat enters the water.
+# Smoke test of the dam-break references: each of the three heated scenes on the very coarse
+# `smoke` mesh (h = 0.05 m, 0.0125 m at the obstacles) to t = 0.62 s (just past t* = 2.43, so
+# that one snapshot, its VTK and free-surface contour are written), and the plain dam break
+# (`dam_break`, a/h = 10) to its end t = 0.3 s (a few seconds), in a temporary directory (the
+# committed results are not touched). Checks the outputs, that heat enters the water, and that
+# the plain front moves out and the water volume is kept.
 #   openfoam_ref/dam_break_cylinder/smoke.sh [--keep]
 # Exit codes: 0 pass, 1 fail, 77 OpenFOAM not installed (skipped).
 set -euo pipefail
@@ -56,4 +58,27 @@ print("dam-break smoke: %s cells %d, ExecutionTime %.1f s, front %.3f m, heat %.
 PY
     echo "dam-break smoke: $case ok in $(( $(date +%s) - start )) s"
 done
+start=$(date +%s)
+if ! "$ref/run.sh" dam_break --mesh smoke > "$tmp/dam_break.log" 2>&1; then
+    tail -n 30 "$tmp/dam_break.log"; echo "dam-break smoke: FAIL, dam_break: run.sh failed"; exit 1
+fi
+ls "$OF_WORK_ROOT"/dam_break-smoke/VTK/*/internal.vtu >/dev/null 2>&1 || \
+    { echo "dam-break smoke: FAIL, dam_break: no VTK output"; exit 1; }
+python3 - "$OF_RESULTS_ROOT/dam_break/smoke" <<'PY'
+import csv, json, math, sys
+res = sys.argv[1]
+m = json.load(open(res + "/metrics.json"))
+rows = list(csv.DictReader(open(res + "/series.csv")))
+cols = ["t", "t_star", "front_x", "front_x_any_height", "water_area", "water_area_alpha_lt_half"]
+assert list(rows[0]) == cols, ("series.csv header", list(rows[0]))
+assert len(rows) == 61 and abs(float(rows[-1]["t"]) - 0.3) < 1e-9, ("writes every 0.005 s", len(rows))
+assert all(math.isfinite(float(v)) for r in rows for v in r.values()), "non-finite values"
+front = [float(r["front_x"]) for r in rows]
+assert abs(front[0] - 0.146) < 1e-9 and front[-1] > 0.4, ("front_x", front[0], front[-1])
+assert m["cells"] == 1200 and m["a_over_h"] == 10.0, (m["cells"], m["a_over_h"])
+assert abs(m["water_volume_change"]) < 1e-4, ("water volume", m["water_volume_change"])
+print("dam-break smoke: dam_break cells %d, ExecutionTime %.1f s, front %.3f m at t = 0.3 s"
+      % (m["cells"], m["execution_time_s"], front[-1]))
+PY
+echo "dam-break smoke: dam_break ok in $(( $(date +%s) - start )) s"
 echo "dam-break smoke: PASS"
