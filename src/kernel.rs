@@ -9,13 +9,16 @@ pub struct Kernel {
     pub h: f64,
     inv_h: f64,
     alpha: f64,
+    /// −5α/h², the factor of `grad_factor`.
+    grad_coef: f64,
     support2: f64,
 }
 
 impl Kernel {
     pub fn new(h: f64) -> Self {
         assert!(h > 0.0 && h.is_finite(), "smoothing length must be positive");
-        Kernel { h, inv_h: 1.0 / h, alpha: 7.0 / (4.0 * PI * h * h), support2: 4.0 * h * h }
+        let (inv_h, alpha) = (1.0 / h, 7.0 / (4.0 * PI * h * h));
+        Kernel { h, inv_h, alpha, grad_coef: -5.0 * alpha * inv_h * inv_h, support2: 4.0 * h * h }
     }
 
     /// Support radius 2h.
@@ -68,7 +71,18 @@ impl Kernel {
             return 0.0;
         }
         let a = 1.0 - 0.5 * q;
-        -5.0 * self.alpha * self.inv_h * self.inv_h * a * a * a
+        self.grad_coef * a * a * a
+    }
+
+    /// `(W(r), grad_factor(r))` from one q, for a pair within the support (r² < 4h², as the
+    /// neighbour loop gives): no support test; 1 − q/2 is floored at 0 for a q rounded to 2.
+    /// Where only the gradient is used, W is not computed (the compiler drops it).
+    #[inline(always)]
+    pub fn pair(&self, r: f64) -> (f64, f64) {
+        let q = r * self.inv_h;
+        let a = (1.0 - 0.5 * q).max(0.0);
+        let a2 = a * a;
+        (self.alpha * a2 * a2 * (2.0 * q + 1.0), self.grad_coef * a * a * a)
     }
 }
 
@@ -113,5 +127,17 @@ mod tests {
         }
         assert_eq!(k.w(2.6), 0.0);
         assert_eq!(k.dw(2.7), 0.0);
+    }
+
+    /// `pair` gives exactly `w` and `grad_factor` within the support.
+    #[test]
+    fn pair_matches() {
+        let k = Kernel::new(0.039);
+        for i in 0..=200 {
+            let r = i as f64 * k.support() / 200.0;
+            let (w, gf) = k.pair(r);
+            assert_eq!(w, k.w(r));
+            assert!(gf == k.grad_factor(r), "{r}");
+        }
     }
 }

@@ -12,6 +12,7 @@ pub mod loads;
 pub mod momentum;
 pub mod shifting;
 
+use crate::kernel::Kernel;
 use crate::neighbours::{NeighbourList, SKIN};
 use crate::operators::{invert_or_identity, min_eigenvalue};
 use crate::scene::Scene;
@@ -45,6 +46,39 @@ pub struct Geometry {
     /// Laplacian normaliser of eq. 7, `c_i = max(½, −½ Σ_j F_ij |r_ij|² V_j)` over fluid and
     /// Dirichlet ghosts (1 when the normalisation is off).
     pub lap_norm: f64,
+}
+
+/// The sums of pass 1 over the neighbours of one fluid particle.
+#[derive(Default)]
+struct GeometrySums {
+    /// −Σ ∇W ⊗ r V: entries xx, xy, yy of the matrix L⁻¹.
+    b: [f64; 3],
+    gam: f64,
+    sg: [f64; 2],
+    gr: [f64; 2],
+    lap: f64,
+}
+
+impl GeometrySums {
+    /// One neighbour: volume `vj` (and `vgeo` for Γ_i), `drho = ρ_j − ρ_i`; `conducts` adds it
+    /// to the Laplacian normaliser of eq. 7.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn add(&mut self, k: &Kernel, dx: f64, dy: f64, r2: f64, eta2: f64, vj: f64, vgeo: f64, drho: f64, conducts: bool) {
+        let (wk, gf) = k.pair(r2.sqrt());
+        if conducts {
+            self.lap -= 0.5 * gf * r2 * r2 / (r2 + eta2) * vj;
+        }
+        let c = -gf * vj;
+        self.b[0] += c * dx * dx;
+        self.b[1] += c * dx * dy;
+        self.b[2] += c * dy * dy;
+        self.gam += wk * vgeo;
+        self.sg[0] += gf * dx * vj;
+        self.sg[1] += gf * dy * vj;
+        self.gr[0] += drho * gf * dx * vj;
+        self.gr[1] += drho * gf * dy * vj;
+    }
 }
 
 /// Pass-2 results per fluid particle.
@@ -359,33 +393,15 @@ impl Scheme {
         let inv_rho0 = 1.0 / s.eos.rho0;
         self.geo.par_iter_mut().zip(self.grad_rho.par_iter_mut()).enumerate().for_each(|(i, (g, gro))| {
             let (xi, yi, rhoi) = (f.x[i], f.y[i], f.rho[i]);
-            let mut b = [0.0; 3];
-            let mut gam = 0.0;
-            let mut sg = [0.0; 2];
-            let mut gr = [0.0; 2];
-            let mut lap = 0.0;
+            let mut a = GeometrySums::default();
             let mut near_wall = false;
-            let mut acc = |dx: f64, dy: f64, r2: f64, vj: f64, vgeo: f64, drho: f64, conducts: bool| {
-                let r = r2.sqrt();
-                let gf = k.grad_factor(r);
-                if lap_on && conducts {
-                    lap -= 0.5 * gf * r2 * r2 / (r2 + eta2) * vj;
-                }
-                let c = -gf * vj;
-                b[0] += c * dx * dx;
-                b[1] += c * dx * dy;
-                b[2] += c * dy * dy;
-                gam += k.w(r) * vgeo;
-                sg[0] += gf * dx * vj;
-                sg[1] += gf * dy * vj;
-                gr[0] += drho * gf * dx * vj;
-                gr[1] += drho * gf * dy * vj;
-            };
-            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], vol[j], f.rho[j] - rhoi, true));
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| a.add(k, dx, dy, r2, eta2, vol[j], vol[j], f.rho[j] - rhoi, lap_on));
             fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
                 near_wall = true;
-                acc(dx, dy, r2, w.mass[j] / w.rho[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, dirichlet.is_some_and(|d| !d[j].is_nan()))
+                let conducts = lap_on && dirichlet.is_some_and(|d| !d[j].is_nan());
+                a.add(k, dx, dy, r2, eta2, w.mass[j] / w.rho[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, conducts)
             });
+            let GeometrySums { b, gam, sg, gr, lap } = a;
             g.near_wall = near_wall;
             let bm = Matrix2::new(b[0], b[1], b[1], b[2]);
             let l = invert_or_identity(&bm);
