@@ -101,6 +101,8 @@ pub struct Scheme {
     pub surface: Vec<bool>,
     pub fs_region: Vec<bool>,
     pub vol: Vec<f64>,
+    /// Ghost volumes m/ρ of the current evaluation.
+    wall_vol: Vec<f64>,
     /// Seconds spent in: grid, ghosts, geometry (pass 1), free surface, rates (pass 2).
     pub phase_seconds: [f64; 5],
     /// Neighbour lists: fluid→fluid, fluid→ghosts, ghosts→fluid (built with a skin).
@@ -158,6 +160,7 @@ impl Scheme {
             surface: Vec::new(),
             fs_region: Vec::new(),
             vol: Vec::new(),
+            wall_vol: Vec::new(),
             phase_seconds: [0.0; 5],
             ff: NeighbourList::default(),
             fw: NeighbourList::default(),
@@ -283,6 +286,9 @@ impl Scheme {
         s.fluid_volumes(&mut self.vol);
         lap(0, &mut self.phase_seconds);
         s.walls.update(&s.kernel, &s.fluid, &self.vol, &self.wf, s.case.material.gravity, &s.eos);
+        let w = &s.walls.set;
+        self.wall_vol.clear();
+        self.wall_vol.extend(w.mass.iter().zip(&w.rho).map(|(m, r)| m / r));
         lap(1, &mut self.phase_seconds);
         self.geo.resize(n, Geometry::default());
         self.grad_rho.resize(n, [0.0; 2]);
@@ -315,7 +321,7 @@ impl Scheme {
         let f = &s.fluid;
         let wl = &s.walls;
         let w = &wl.set;
-        let vol = &self.vol;
+        let (vol, wvol) = (&self.vol, &self.wall_vol);
         let r2max = k.support2();
         let eta2 = 1e-4 * k.h * k.h;
         let (mu, cond, visc) = (self.mu, self.conductivity, self.terms.viscosity);
@@ -331,14 +337,14 @@ impl Scheme {
         self.ghost_loads.par_iter_mut().enumerate().for_each(|(j, out)| {
             let mut l = loads::Load::default();
             if on[j] {
-                let vw = w.mass[j] / w.rho[j];
+                let vw = wvol[j];
                 let (pw, uvx, uvy) = (w.p[j], wl.visc_vx[j], wl.visc_vy[j]);
                 let heat = match (ft, dirichlet) {
                     (Some(ft), Some(d)) if !d[j].is_nan() => Some((ft, d[j])),
                     _ => None,
                 };
                 wf.for_each(j, &f.x, &f.y, w.x[j], w.y[j], r2max, |i, dx, dy, r2| {
-                    let gf = k.grad_factor(r2.sqrt());
+                    let gf = k.pair(r2.sqrt()).1;
                     let vf = vol[i];
                     let fp = loads::pressure_pair(vf, vw, f.p[i] + pw, gf, dx, dy);
                     l.fx_pressure += fp[0];
@@ -384,7 +390,7 @@ impl Scheme {
         let k = &s.kernel;
         let f = &s.fluid;
         let w = &s.walls.set;
-        let vol = &self.vol;
+        let (vol, wvol) = (&self.vol, &self.wall_vol);
         let (ff, fw) = (&self.ff, &self.fw);
         let r2max = k.support2();
         let eta2 = 1e-4 * k.h * k.h;
@@ -399,7 +405,7 @@ impl Scheme {
             fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
                 near_wall = true;
                 let conducts = lap_on && dirichlet.is_some_and(|d| !d[j].is_nan());
-                a.add(k, dx, dy, r2, eta2, w.mass[j] / w.rho[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, conducts)
+                a.add(k, dx, dy, r2, eta2, wvol[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, conducts)
             });
             let GeometrySums { b, gam, sg, gr, lap } = a;
             g.near_wall = near_wall;
@@ -462,17 +468,27 @@ impl Scheme {
 
     /// Pass 2: the fused rates; the shifting sums only where they are used (the midpoint).
     fn pass_rates(&mut self, s: &Scene, with_shifting: bool) {
+        match (self.terms.shifting && with_shifting, s.fluid.temperature.is_some()) {
+            (false, false) => self.rates_with::<false, false>(s),
+            (true, false) => self.rates_with::<true, false>(s),
+            (false, true) => self.rates_with::<false, true>(s),
+            (true, true) => self.rates_with::<true, true>(s),
+        }
+    }
+
+    /// Pass 2 with the shifting sums (eq. 12) and the heat (eq. 7) on or off at compile time,
+    /// so that the pair loops do not test them.
+    fn rates_with<const SHIFT: bool, const HEAT: bool>(&mut self, s: &Scene) {
         let t = self.terms;
         let k = &s.kernel;
         let h = k.h;
         let f = &s.fluid;
         let wl = &s.walls;
         let w = &wl.set;
-        let vol = &self.vol;
+        let (vol, wvol) = (&self.vol, &self.wall_vol);
         let grad_rho = &self.grad_rho;
         let fsr = &self.fs_region;
         let (ff, fw) = (&self.ff, &self.fw);
-        let shift_on = t.shifting && with_shifting;
         let r2max = k.support2();
         let c0 = s.eos.c0;
         let rho0 = s.eos.rho0;
@@ -480,7 +496,7 @@ impl Scheme {
         let g = s.case.material.gravity;
         let (mu, kcp, delta, alpha, inv_w_dx) = (self.mu, self.conductivity_over_cp, self.delta, self.alpha, self.inv_w_dx);
         let (inv_gamma0, vol_tol, inv_tau_volume) = (self.inv_gamma0, self.volume_tolerance, self.inv_tau_volume);
-        let ft = f.temperature.as_deref();
+        let ft: &[f64] = f.temperature.as_deref().unwrap_or(&[]);
         // adiabatic walls exchange no heat: their conduction pairs are left out, as at the
         // free surface (a zero normal flux, and heat conserved exactly)
         let dirichlet = wl.wall_temperature.as_deref();
@@ -493,7 +509,7 @@ impl Scheme {
             let nu_i = mu * inv_rho;
             let av_coef = alpha * c0 * h * rho0 * inv_rho;
             let kappa_i = kcp * inv_rho;
-            let ti = ft.map_or(0.0, |tt| tt[i]);
+            let ti = if HEAT { ft[i] } else { 0.0 };
             let ci = if lap_on { geo[i].lap_norm } else { 1.0 };
             let gi = grad_rho[i];
             let fs_i = fsr[i];
@@ -501,8 +517,7 @@ impl Scheme {
             let mut dsum = 0.0;
             // the self pair (j = i) contributes nothing: every term carries r_ij or u_j − u_i
             ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| {
-                let rr = r2.sqrt();
-                let gf = k.grad_factor(rr);
+                let (wk, gf) = k.pair(r2.sqrt());
                 let vj = vol[j];
                 let du = [f.vx[j] - ui[0], f.vy[j] - ui[1]];
                 r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
@@ -523,20 +538,19 @@ impl Scheme {
                     r.ax += a[0];
                     r.ay += a[1];
                 }
-                if let Some(ft) = ft {
+                if HEAT {
                     let norm = if lap_on { 2.0 / (ci + geo[j].lap_norm) } else { 1.0 };
                     r.dtemp += norm * energy::conduction_pair(kappa_i, fij, ti, ft[j], vj);
                 }
-                if shift_on {
-                    let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, f.mass[j], rhoi, f.rho[j]);
+                if SHIFT {
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, f.mass[j], rhoi, f.rho[j]);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
             });
             fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
-                let rr = r2.sqrt();
-                let gf = k.grad_factor(rr);
-                let vj = w.mass[j] / w.rho[j];
+                let (wk, gf) = k.pair(r2.sqrt());
+                let vj = wvol[j];
                 // continuity sees the wall's own velocity (Adami 2012)
                 let du = [w.vx[j] - ui[0], w.vy[j] - ui[1]];
                 r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
@@ -556,15 +570,15 @@ impl Scheme {
                     r.ax += a[0];
                     r.ay += a[1];
                 }
-                if let (Some(_), Some(d)) = (ft, dirichlet) {
+                if let (true, Some(d)) = (HEAT, dirichlet) {
                     if !d[j].is_nan() {
                         let di = dx * wl.nx[j] + dy * wl.ny[j] - wl.depth[j];
                         let tg = energy::dirichlet_pair_temperature(ti, d[j], wl.depth[j], di, wl.spacing);
                         r.dtemp += energy::conduction_pair(kappa_i, fij, ti, tg, vj) / ci;
                     }
                 }
-                if shift_on {
-                    let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, w.mass[j], rhoi, w.rho[j]);
+                if SHIFT {
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, w.mass[j], rhoi, w.rho[j]);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
