@@ -81,6 +81,21 @@ impl GeometrySums {
     }
 }
 
+/// What pass 2 reads of a neighbour j (fluid particle or ghost), gathered side by side once
+/// per evaluation: one cache line per pair instead of a load from each array. For a ghost,
+/// `u` is its own velocity (continuity, AV) and `u_visc` the viscous-term velocity.
+#[derive(Clone, Copy, Debug, Default)]
+#[repr(C, align(64))]
+struct PairSide {
+    u: [f64; 2],
+    p: f64,
+    vol: f64,
+    rho: f64,
+    mass: f64,
+    /// ⟨∇ρ⟩ᴸ_j (fluid), `u_visc` (ghost).
+    g: [f64; 2],
+}
+
 /// Pass-2 results per fluid particle.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rates {
@@ -103,6 +118,12 @@ pub struct Scheme {
     pub vol: Vec<f64>,
     /// Ghost volumes m/ρ of the current evaluation.
     wall_vol: Vec<f64>,
+    /// Pass 2's gathered neighbour values of the fluid and the ghosts, and with heat on
+    /// `[T_j, c_j]` (fluid) and `[T_w, n_x, n_y, depth]` (ghosts; T_w NaN if adiabatic).
+    fluid_side: Vec<PairSide>,
+    wall_side: Vec<PairSide>,
+    fluid_heat: Vec<[f64; 2]>,
+    wall_heat: Vec<[f64; 4]>,
     /// Seconds spent in: grid, ghosts, geometry (pass 1), free surface, rates (pass 2).
     pub phase_seconds: [f64; 5],
     /// Neighbour lists: fluid→fluid, fluid→ghosts, ghosts→fluid (built with a skin).
@@ -161,6 +182,10 @@ impl Scheme {
             fs_region: Vec::new(),
             vol: Vec::new(),
             wall_vol: Vec::new(),
+            fluid_side: Vec::new(),
+            wall_side: Vec::new(),
+            fluid_heat: Vec::new(),
+            wall_heat: Vec::new(),
             phase_seconds: [0.0; 5],
             ff: NeighbourList::default(),
             fw: NeighbourList::default(),
@@ -304,6 +329,7 @@ impl Scheme {
                 lap(3, &mut self.phase_seconds);
             }
         }
+        self.gather_pair_sides(s);
         self.pass_rates(s, !start);
         if let Some(ob) = &s.open {
             ob.clear_rates(&mut self.rates);
@@ -466,6 +492,30 @@ impl Scheme {
         }
     }
 
+    /// Fills `fluid_side`, `wall_side` (and the heat values) from the current state.
+    fn gather_pair_sides(&mut self, s: &Scene) {
+        let (f, wl) = (&s.fluid, &s.walls);
+        let w = &wl.set;
+        let (vol, wvol, gr) = (&self.vol, &self.wall_vol, &self.grad_rho);
+        self.fluid_side.resize(f.len(), PairSide::default());
+        self.fluid_side.par_iter_mut().enumerate().for_each(|(j, o)| {
+            *o = PairSide { u: [f.vx[j], f.vy[j]], p: f.p[j], vol: vol[j], rho: f.rho[j], mass: f.mass[j], g: gr[j] };
+        });
+        self.wall_side.resize(w.len(), PairSide::default());
+        self.wall_side.par_iter_mut().enumerate().for_each(|(j, o)| {
+            *o = PairSide { u: [w.vx[j], w.vy[j]], p: w.p[j], vol: wvol[j], rho: w.rho[j], mass: w.mass[j], g: [wl.visc_vx[j], wl.visc_vy[j]] };
+        });
+        if let Some(ft) = f.temperature.as_deref() {
+            let d = wl.wall_temperature.as_deref();
+            let geo = &self.geo;
+            let lap_on = self.heat_normalised;
+            self.fluid_heat.clear();
+            self.fluid_heat.extend((0..f.len()).map(|j| [ft[j], if lap_on { geo[j].lap_norm } else { 1.0 }]));
+            self.wall_heat.clear();
+            self.wall_heat.extend((0..w.len()).map(|j| [d.map_or(f64::NAN, |d| d[j]), wl.nx[j], wl.ny[j], wl.depth[j]]));
+        }
+    }
+
     /// Pass 2: the fused rates; the shifting sums only where they are used (the midpoint).
     fn pass_rates(&mut self, s: &Scene, with_shifting: bool) {
         match (self.terms.shifting && with_shifting, s.fluid.temperature.is_some()) {
@@ -485,7 +535,8 @@ impl Scheme {
         let f = &s.fluid;
         let wl = &s.walls;
         let w = &wl.set;
-        let (vol, wvol) = (&self.vol, &self.wall_vol);
+        let (fs, ws) = (&self.fluid_side, &self.wall_side);
+        let (fheat, wheat) = (&self.fluid_heat, &self.wall_heat);
         let grad_rho = &self.grad_rho;
         let fsr = &self.fs_region;
         let (ff, fw) = (&self.ff, &self.fw);
@@ -497,9 +548,7 @@ impl Scheme {
         let (mu, kcp, delta, alpha, inv_w_dx) = (self.mu, self.conductivity_over_cp, self.delta, self.alpha, self.inv_w_dx);
         let (inv_gamma0, vol_tol, inv_tau_volume) = (self.inv_gamma0, self.volume_tolerance, self.inv_tau_volume);
         let ft: &[f64] = f.temperature.as_deref().unwrap_or(&[]);
-        // adiabatic walls exchange no heat: their conduction pairs are left out, as at the
-        // free surface (a zero normal flux, and heat conserved exactly)
-        let dirichlet = wl.wall_temperature.as_deref();
+        let spacing = wl.spacing;
         let geo = &self.geo;
         let lap_on = self.heat_normalised;
         self.rates.par_iter_mut().enumerate().for_each(|(i, out)| {
@@ -518,15 +567,16 @@ impl Scheme {
             // the self pair (j = i) contributes nothing: every term carries r_ij or u_j − u_i
             ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| {
                 let (wk, gf) = k.pair(r2.sqrt());
-                let vj = vol[j];
-                let du = [f.vx[j] - ui[0], f.vy[j] - ui[1]];
+                let sj = &fs[j];
+                let vj = sj.vol;
+                let du = [sj.u[0] - ui[0], sj.u[1] - ui[1]];
                 r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
-                let a = momentum::pressure_pair(inv_rho, pi + f.p[j], gf, dx, dy, vj);
+                let a = momentum::pressure_pair(inv_rho, pi + sj.p, gf, dx, dy, vj);
                 r.ax += a[0];
                 r.ay += a[1];
                 let fij = gf * r2 / (r2 + eta2);
                 if t.delta_sph {
-                    dsum += continuity::delta_pair(rhoi, f.rho[j], gi, grad_rho[j], fij, dx, dy, vj);
+                    dsum += continuity::delta_pair(rhoi, sj.rho, gi, sj.g, fij, dx, dy, vj);
                 }
                 if t.viscosity {
                     let a = momentum::viscous_pair(nu_i, fij, [-du[0], -du[1]], vj);
@@ -539,27 +589,29 @@ impl Scheme {
                     r.ay += a[1];
                 }
                 if HEAT {
-                    let norm = if lap_on { 2.0 / (ci + geo[j].lap_norm) } else { 1.0 };
-                    r.dtemp += norm * energy::conduction_pair(kappa_i, fij, ti, ft[j], vj);
+                    let [tj, cj] = fheat[j];
+                    let norm = if lap_on { 2.0 / (ci + cj) } else { 1.0 };
+                    r.dtemp += norm * energy::conduction_pair(kappa_i, fij, ti, tj, vj);
                 }
                 if SHIFT {
-                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, f.mass[j], rhoi, f.rho[j]);
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, sj.mass, rhoi, sj.rho);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
             });
             fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
                 let (wk, gf) = k.pair(r2.sqrt());
-                let vj = wvol[j];
+                let sj = &ws[j];
+                let vj = sj.vol;
                 // continuity sees the wall's own velocity (Adami 2012)
-                let du = [w.vx[j] - ui[0], w.vy[j] - ui[1]];
+                let du = [sj.u[0] - ui[0], sj.u[1] - ui[1]];
                 r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
-                let a = momentum::pressure_pair(inv_rho, pi + w.p[j], gf, dx, dy, vj);
+                let a = momentum::pressure_pair(inv_rho, pi + sj.p, gf, dx, dy, vj);
                 r.ax += a[0];
                 r.ay += a[1];
                 let fij = gf * r2 / (r2 + eta2);
                 if t.viscosity {
-                    let a = momentum::viscous_pair(nu_i, fij, [ui[0] - wl.visc_vx[j], ui[1] - wl.visc_vy[j]], vj);
+                    let a = momentum::viscous_pair(nu_i, fij, [ui[0] - sj.g[0], ui[1] - sj.g[1]], vj);
                     r.ax += a[0];
                     r.ay += a[1];
                 }
@@ -570,15 +622,18 @@ impl Scheme {
                     r.ax += a[0];
                     r.ay += a[1];
                 }
-                if let (true, Some(d)) = (HEAT, dirichlet) {
-                    if !d[j].is_nan() {
-                        let di = dx * wl.nx[j] + dy * wl.ny[j] - wl.depth[j];
-                        let tg = energy::dirichlet_pair_temperature(ti, d[j], wl.depth[j], di, wl.spacing);
+                // adiabatic ghosts (T_w NaN) exchange no heat: no conduction pairs, as at the
+                // free surface (a zero normal flux, and heat conserved exactly)
+                if HEAT {
+                    let [tw, nx, ny, depth] = wheat[j];
+                    if !tw.is_nan() {
+                        let di = dx * nx + dy * ny - depth;
+                        let tg = energy::dirichlet_pair_temperature(ti, tw, depth, di, spacing);
                         r.dtemp += energy::conduction_pair(kappa_i, fij, ti, tg, vj) / ci;
                     }
                 }
                 if SHIFT {
-                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, w.mass[j], rhoi, w.rho[j]);
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, sj.mass, rhoi, sj.rho);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
