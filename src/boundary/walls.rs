@@ -229,7 +229,7 @@ impl Walls {
         let update_one = |w: usize, p: &mut f64, rho: &mut f64, uvx: &mut f64, uvy: &mut f64, t: Option<&mut f64>| {
             let (mut sw, mut sp, mut srx, mut sry, mut swv, mut sux, mut suy, mut st) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
             let (mut scx, mut scy) = (0.0, 0.0);
-            near.visit(w, fx, fy, wx[w], wy[w], r2max, |f, dx, dy, r2| {
+            near.visit(w, fx, fy, wx[w], wy[w], r2max, #[inline(always)] |f, dx, dy, r2| {
                 let wk = k.w(r2.sqrt());
                 sw += wk;
                 sp += fp[f] * wk;

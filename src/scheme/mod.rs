@@ -369,7 +369,7 @@ impl Scheme {
                     (Some(ft), Some(d)) if !d[j].is_nan() => Some((ft, d[j])),
                     _ => None,
                 };
-                wf.for_each(j, &f.x, &f.y, w.x[j], w.y[j], r2max, |i, dx, dy, r2| {
+                wf.for_each(j, &f.x, &f.y, w.x[j], w.y[j], r2max, #[inline(always)] |i, dx, dy, r2| {
                     let gf = k.pair(r2.sqrt()).1;
                     let vf = vol[i];
                     let fp = loads::pressure_pair(vf, vw, f.p[i] + pw, gf, dx, dy);
@@ -427,8 +427,8 @@ impl Scheme {
             let (xi, yi, rhoi) = (f.x[i], f.y[i], f.rho[i]);
             let mut a = GeometrySums::default();
             let mut near_wall = false;
-            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| a.add(k, dx, dy, r2, eta2, vol[j], vol[j], f.rho[j] - rhoi, lap_on));
-            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| a.add(k, dx, dy, r2, eta2, vol[j], vol[j], f.rho[j] - rhoi, lap_on));
+            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| {
                 near_wall = true;
                 let conducts = lap_on && dirichlet.is_some_and(|d| !d[j].is_nan());
                 a.add(k, dx, dy, r2, eta2, wvol[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, conducts)
@@ -565,7 +565,7 @@ impl Scheme {
             let mut r = Rates::default();
             let mut dsum = 0.0;
             // the self pair (j = i) contributes nothing: every term carries r_ij or u_j − u_i
-            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| {
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| {
                 let (wk, gf) = k.pair(r2.sqrt());
                 let sj = &fs[j];
                 let vj = sj.vol;
@@ -599,7 +599,7 @@ impl Scheme {
                     r.shift[1] += sp[1];
                 }
             });
-            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
+            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| {
                 let (wk, gf) = k.pair(r2.sqrt());
                 let sj = &ws[j];
                 let vj = sj.vol;
