@@ -355,6 +355,20 @@ const CHUNK: usize = 128;
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn visit_list<F: FnMut(usize, f64, f64, f64)>(js: &[u32], x: &[f64], y: &[f64], xi: f64, yi: f64, r2max: f64, period: [Option<f64>; 2], mut f: F) {
+    if period == [None, None] {
+        // no image to take: the loop without the per-pair periodic tests
+        for &j in js {
+            let j = j as usize;
+            // SAFETY: as below
+            let (xj, yj) = unsafe { (*x.get_unchecked(j), *y.get_unchecked(j)) };
+            let (dx, dy) = (xi - xj, yi - yj);
+            let r2 = dx * dx + dy * dy;
+            if r2 < r2max {
+                f(j, dx, dy, r2);
+            }
+        }
+        return;
+    }
     for &j in js {
         let j = j as usize;
         // SAFETY: every listed j indexes the set the list was built on, whose length
