@@ -91,9 +91,10 @@ struct PairSide {
     p: f64,
     vol: f64,
     rho: f64,
-    mass: f64,
     /// ⟨∇ρ⟩ᴸ_j (fluid), `u_visc` (ghost).
     g: [f64; 2],
+    /// In the free-surface region F_s (fluid).
+    fs: bool,
 }
 
 /// Pass-2 results per fluid particle.
@@ -496,14 +497,14 @@ impl Scheme {
     fn gather_pair_sides(&mut self, s: &Scene) {
         let (f, wl) = (&s.fluid, &s.walls);
         let w = &wl.set;
-        let (vol, wvol, gr) = (&self.vol, &self.wall_vol, &self.grad_rho);
+        let (vol, wvol, gr, fsr) = (&self.vol, &self.wall_vol, &self.grad_rho, &self.fs_region);
         self.fluid_side.resize(f.len(), PairSide::default());
         self.fluid_side.par_iter_mut().enumerate().for_each(|(j, o)| {
-            *o = PairSide { u: [f.vx[j], f.vy[j]], p: f.p[j], vol: vol[j], rho: f.rho[j], mass: f.mass[j], g: gr[j] };
+            *o = PairSide { u: [f.vx[j], f.vy[j]], p: f.p[j], vol: vol[j], rho: f.rho[j], g: gr[j], fs: fsr[j] };
         });
         self.wall_side.resize(w.len(), PairSide::default());
         self.wall_side.par_iter_mut().enumerate().for_each(|(j, o)| {
-            *o = PairSide { u: [w.vx[j], w.vy[j]], p: w.p[j], vol: wvol[j], rho: w.rho[j], mass: w.mass[j], g: [wl.visc_vx[j], wl.visc_vy[j]] };
+            *o = PairSide { u: [w.vx[j], w.vy[j]], p: w.p[j], vol: wvol[j], rho: w.rho[j], g: [wl.visc_vx[j], wl.visc_vy[j]], fs: false };
         });
         if let Some(ft) = f.temperature.as_deref() {
             let d = wl.wall_temperature.as_deref();
@@ -583,7 +584,7 @@ impl Scheme {
                     r.ax += a[0];
                     r.ay += a[1];
                 }
-                if t.artificial_viscosity && (fs_i || fsr[j]) {
+                if t.artificial_viscosity && (fs_i || sj.fs) {
                     let a = momentum::artificial_viscosity_pair(av_coef, du, gf, dx, dy, r2, eta2, vj);
                     r.ax += a[0];
                     r.ay += a[1];
@@ -594,7 +595,7 @@ impl Scheme {
                     r.dtemp += norm * energy::conduction_pair(kappa_i, fij, ti, tj, vj);
                 }
                 if SHIFT {
-                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, sj.mass, rhoi, sj.rho);
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, f.mass[j], rhoi, sj.rho);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
@@ -633,7 +634,7 @@ impl Scheme {
                     }
                 }
                 if SHIFT {
-                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, sj.mass, rhoi, sj.rho);
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, w.mass[j], rhoi, sj.rho);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
