@@ -230,7 +230,7 @@ impl Walls {
             let (mut sw, mut sp, mut srx, mut sry, mut swv, mut sux, mut suy, mut st) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
             let (mut scx, mut scy) = (0.0, 0.0);
             near.visit(w, fx, fy, wx[w], wy[w], r2max, #[inline(always)] |f, dx, dy, r2| {
-                let wk = k.w(r2.sqrt());
+                let wk = k.pair(r2.sqrt()).0;
                 sw += wk;
                 sp += fp[f] * wk;
                 srx += frho[f] * dx * wk;
