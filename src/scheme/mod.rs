@@ -12,6 +12,7 @@ pub mod loads;
 pub mod momentum;
 pub mod shifting;
 
+use crate::kernel::Kernel;
 use crate::neighbours::{NeighbourList, SKIN};
 use crate::operators::{invert_or_identity, min_eigenvalue};
 use crate::scene::Scene;
@@ -47,6 +48,55 @@ pub struct Geometry {
     pub lap_norm: f64,
 }
 
+/// The sums of pass 1 over the neighbours of one fluid particle.
+#[derive(Default)]
+struct GeometrySums {
+    /// −Σ ∇W ⊗ r V: entries xx, xy, yy of the matrix L⁻¹.
+    b: [f64; 3],
+    gam: f64,
+    sg: [f64; 2],
+    gr: [f64; 2],
+    lap: f64,
+}
+
+impl GeometrySums {
+    /// One neighbour: volume `vj` (and `vgeo` for Γ_i), `drho = ρ_j − ρ_i`; `conducts` adds it
+    /// to the Laplacian normaliser of eq. 7.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn add(&mut self, k: &Kernel, dx: f64, dy: f64, r2: f64, eta2: f64, vj: f64, vgeo: f64, drho: f64, conducts: bool) {
+        let (wk, gf) = k.pair(r2.sqrt());
+        if conducts {
+            self.lap -= 0.5 * gf * r2 * r2 / (r2 + eta2) * vj;
+        }
+        let c = -gf * vj;
+        self.b[0] += c * dx * dx;
+        self.b[1] += c * dx * dy;
+        self.b[2] += c * dy * dy;
+        self.gam += wk * vgeo;
+        self.sg[0] += gf * dx * vj;
+        self.sg[1] += gf * dy * vj;
+        self.gr[0] += drho * gf * dx * vj;
+        self.gr[1] += drho * gf * dy * vj;
+    }
+}
+
+/// What pass 2 reads of a neighbour j (fluid particle or ghost), gathered side by side once
+/// per evaluation: one cache line per pair instead of a load from each array. For a ghost,
+/// `u` is its own velocity (continuity, AV) and `u_visc` the viscous-term velocity.
+#[derive(Clone, Copy, Debug, Default)]
+#[repr(C, align(64))]
+struct PairSide {
+    u: [f64; 2],
+    p: f64,
+    vol: f64,
+    rho: f64,
+    /// ⟨∇ρ⟩ᴸ_j (fluid), `u_visc` (ghost).
+    g: [f64; 2],
+    /// In the free-surface region F_s (fluid).
+    fs: bool,
+}
+
 /// Pass-2 results per fluid particle.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rates {
@@ -67,6 +117,14 @@ pub struct Scheme {
     pub surface: Vec<bool>,
     pub fs_region: Vec<bool>,
     pub vol: Vec<f64>,
+    /// Ghost volumes m/ρ of the current evaluation.
+    wall_vol: Vec<f64>,
+    /// Pass 2's gathered neighbour values of the fluid and the ghosts, and with heat on
+    /// `[T_j, c_j]` (fluid) and `[T_w, n_x, n_y, depth]` (ghosts; T_w NaN if adiabatic).
+    fluid_side: Vec<PairSide>,
+    wall_side: Vec<PairSide>,
+    fluid_heat: Vec<[f64; 2]>,
+    wall_heat: Vec<[f64; 4]>,
     /// Seconds spent in: grid, ghosts, geometry (pass 1), free surface, rates (pass 2).
     pub phase_seconds: [f64; 5],
     /// Neighbour lists: fluid→fluid, fluid→ghosts, ghosts→fluid (built with a skin).
@@ -124,6 +182,11 @@ impl Scheme {
             surface: Vec::new(),
             fs_region: Vec::new(),
             vol: Vec::new(),
+            wall_vol: Vec::new(),
+            fluid_side: Vec::new(),
+            wall_side: Vec::new(),
+            fluid_heat: Vec::new(),
+            wall_heat: Vec::new(),
             phase_seconds: [0.0; 5],
             ff: NeighbourList::default(),
             fw: NeighbourList::default(),
@@ -249,6 +312,9 @@ impl Scheme {
         s.fluid_volumes(&mut self.vol);
         lap(0, &mut self.phase_seconds);
         s.walls.update(&s.kernel, &s.fluid, &self.vol, &self.wf, s.case.material.gravity, &s.eos);
+        let w = &s.walls.set;
+        self.wall_vol.clear();
+        self.wall_vol.extend(w.mass.iter().zip(&w.rho).map(|(m, r)| m / r));
         lap(1, &mut self.phase_seconds);
         self.geo.resize(n, Geometry::default());
         self.grad_rho.resize(n, [0.0; 2]);
@@ -264,6 +330,7 @@ impl Scheme {
                 lap(3, &mut self.phase_seconds);
             }
         }
+        self.gather_pair_sides(s);
         self.pass_rates(s, !start);
         if let Some(ob) = &s.open {
             ob.clear_rates(&mut self.rates);
@@ -281,7 +348,7 @@ impl Scheme {
         let f = &s.fluid;
         let wl = &s.walls;
         let w = &wl.set;
-        let vol = &self.vol;
+        let (vol, wvol) = (&self.vol, &self.wall_vol);
         let r2max = k.support2();
         let eta2 = 1e-4 * k.h * k.h;
         let (mu, cond, visc) = (self.mu, self.conductivity, self.terms.viscosity);
@@ -297,14 +364,14 @@ impl Scheme {
         self.ghost_loads.par_iter_mut().enumerate().for_each(|(j, out)| {
             let mut l = loads::Load::default();
             if on[j] {
-                let vw = w.mass[j] / w.rho[j];
+                let vw = wvol[j];
                 let (pw, uvx, uvy) = (w.p[j], wl.visc_vx[j], wl.visc_vy[j]);
                 let heat = match (ft, dirichlet) {
                     (Some(ft), Some(d)) if !d[j].is_nan() => Some((ft, d[j])),
                     _ => None,
                 };
-                wf.for_each(j, &f.x, &f.y, w.x[j], w.y[j], r2max, |i, dx, dy, r2| {
-                    let gf = k.grad_factor(r2.sqrt());
+                wf.for_each(j, &f.x, &f.y, w.x[j], w.y[j], r2max, #[inline(always)] |i, dx, dy, r2| {
+                    let gf = k.pair(r2.sqrt()).1;
                     let vf = vol[i];
                     let fp = loads::pressure_pair(vf, vw, f.p[i] + pw, gf, dx, dy);
                     l.fx_pressure += fp[0];
@@ -350,7 +417,7 @@ impl Scheme {
         let k = &s.kernel;
         let f = &s.fluid;
         let w = &s.walls.set;
-        let vol = &self.vol;
+        let (vol, wvol) = (&self.vol, &self.wall_vol);
         let (ff, fw) = (&self.ff, &self.fw);
         let r2max = k.support2();
         let eta2 = 1e-4 * k.h * k.h;
@@ -359,33 +426,15 @@ impl Scheme {
         let inv_rho0 = 1.0 / s.eos.rho0;
         self.geo.par_iter_mut().zip(self.grad_rho.par_iter_mut()).enumerate().for_each(|(i, (g, gro))| {
             let (xi, yi, rhoi) = (f.x[i], f.y[i], f.rho[i]);
-            let mut b = [0.0; 3];
-            let mut gam = 0.0;
-            let mut sg = [0.0; 2];
-            let mut gr = [0.0; 2];
-            let mut lap = 0.0;
+            let mut a = GeometrySums::default();
             let mut near_wall = false;
-            let mut acc = |dx: f64, dy: f64, r2: f64, vj: f64, vgeo: f64, drho: f64, conducts: bool| {
-                let r = r2.sqrt();
-                let gf = k.grad_factor(r);
-                if lap_on && conducts {
-                    lap -= 0.5 * gf * r2 * r2 / (r2 + eta2) * vj;
-                }
-                let c = -gf * vj;
-                b[0] += c * dx * dx;
-                b[1] += c * dx * dy;
-                b[2] += c * dy * dy;
-                gam += k.w(r) * vgeo;
-                sg[0] += gf * dx * vj;
-                sg[1] += gf * dy * vj;
-                gr[0] += drho * gf * dx * vj;
-                gr[1] += drho * gf * dy * vj;
-            };
-            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| acc(dx, dy, r2, vol[j], vol[j], f.rho[j] - rhoi, true));
-            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| a.add(k, dx, dy, r2, eta2, vol[j], vol[j], f.rho[j] - rhoi, lap_on));
+            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| {
                 near_wall = true;
-                acc(dx, dy, r2, w.mass[j] / w.rho[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, dirichlet.is_some_and(|d| !d[j].is_nan()))
+                let conducts = lap_on && dirichlet.is_some_and(|d| !d[j].is_nan());
+                a.add(k, dx, dy, r2, eta2, wvol[j], w.mass[j] * inv_rho0, w.rho[j] - rhoi, conducts)
             });
+            let GeometrySums { b, gam, sg, gr, lap } = a;
             g.near_wall = near_wall;
             let bm = Matrix2::new(b[0], b[1], b[1], b[2]);
             let l = invert_or_identity(&bm);
@@ -444,19 +493,54 @@ impl Scheme {
         }
     }
 
+    /// Fills `fluid_side`, `wall_side` (and the heat values) from the current state.
+    fn gather_pair_sides(&mut self, s: &Scene) {
+        let (f, wl) = (&s.fluid, &s.walls);
+        let w = &wl.set;
+        let (vol, wvol, gr, fsr) = (&self.vol, &self.wall_vol, &self.grad_rho, &self.fs_region);
+        self.fluid_side.resize(f.len(), PairSide::default());
+        self.fluid_side.par_iter_mut().enumerate().for_each(|(j, o)| {
+            *o = PairSide { u: [f.vx[j], f.vy[j]], p: f.p[j], vol: vol[j], rho: f.rho[j], g: gr[j], fs: fsr[j] };
+        });
+        self.wall_side.resize(w.len(), PairSide::default());
+        self.wall_side.par_iter_mut().enumerate().for_each(|(j, o)| {
+            *o = PairSide { u: [w.vx[j], w.vy[j]], p: w.p[j], vol: wvol[j], rho: w.rho[j], g: [wl.visc_vx[j], wl.visc_vy[j]], fs: false };
+        });
+        if let Some(ft) = f.temperature.as_deref() {
+            let d = wl.wall_temperature.as_deref();
+            let geo = &self.geo;
+            let lap_on = self.heat_normalised;
+            self.fluid_heat.clear();
+            self.fluid_heat.extend((0..f.len()).map(|j| [ft[j], if lap_on { geo[j].lap_norm } else { 1.0 }]));
+            self.wall_heat.clear();
+            self.wall_heat.extend((0..w.len()).map(|j| [d.map_or(f64::NAN, |d| d[j]), wl.nx[j], wl.ny[j], wl.depth[j]]));
+        }
+    }
+
     /// Pass 2: the fused rates; the shifting sums only where they are used (the midpoint).
     fn pass_rates(&mut self, s: &Scene, with_shifting: bool) {
+        match (self.terms.shifting && with_shifting, s.fluid.temperature.is_some()) {
+            (false, false) => self.rates_with::<false, false>(s),
+            (true, false) => self.rates_with::<true, false>(s),
+            (false, true) => self.rates_with::<false, true>(s),
+            (true, true) => self.rates_with::<true, true>(s),
+        }
+    }
+
+    /// Pass 2 with the shifting sums (eq. 12) and the heat (eq. 7) on or off at compile time,
+    /// so that the pair loops do not test them.
+    fn rates_with<const SHIFT: bool, const HEAT: bool>(&mut self, s: &Scene) {
         let t = self.terms;
         let k = &s.kernel;
         let h = k.h;
         let f = &s.fluid;
         let wl = &s.walls;
         let w = &wl.set;
-        let vol = &self.vol;
+        let (fs, ws) = (&self.fluid_side, &self.wall_side);
+        let (fheat, wheat) = (&self.fluid_heat, &self.wall_heat);
         let grad_rho = &self.grad_rho;
         let fsr = &self.fs_region;
         let (ff, fw) = (&self.ff, &self.fw);
-        let shift_on = t.shifting && with_shifting;
         let r2max = k.support2();
         let c0 = s.eos.c0;
         let rho0 = s.eos.rho0;
@@ -464,10 +548,8 @@ impl Scheme {
         let g = s.case.material.gravity;
         let (mu, kcp, delta, alpha, inv_w_dx) = (self.mu, self.conductivity_over_cp, self.delta, self.alpha, self.inv_w_dx);
         let (inv_gamma0, vol_tol, inv_tau_volume) = (self.inv_gamma0, self.volume_tolerance, self.inv_tau_volume);
-        let ft = f.temperature.as_deref();
-        // adiabatic walls exchange no heat: their conduction pairs are left out, as at the
-        // free surface (a zero normal flux, and heat conserved exactly)
-        let dirichlet = wl.wall_temperature.as_deref();
+        let ft: &[f64] = f.temperature.as_deref().unwrap_or(&[]);
+        let spacing = wl.spacing;
         let geo = &self.geo;
         let lap_on = self.heat_normalised;
         self.rates.par_iter_mut().enumerate().for_each(|(i, out)| {
@@ -477,59 +559,60 @@ impl Scheme {
             let nu_i = mu * inv_rho;
             let av_coef = alpha * c0 * h * rho0 * inv_rho;
             let kappa_i = kcp * inv_rho;
-            let ti = ft.map_or(0.0, |tt| tt[i]);
+            let ti = if HEAT { ft[i] } else { 0.0 };
             let ci = if lap_on { geo[i].lap_norm } else { 1.0 };
             let gi = grad_rho[i];
             let fs_i = fsr[i];
             let mut r = Rates::default();
             let mut dsum = 0.0;
             // the self pair (j = i) contributes nothing: every term carries r_ij or u_j − u_i
-            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, |j, dx, dy, r2| {
-                let rr = r2.sqrt();
-                let gf = k.grad_factor(rr);
-                let vj = vol[j];
-                let du = [f.vx[j] - ui[0], f.vy[j] - ui[1]];
+            ff.for_each(i, &f.x, &f.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| {
+                let (wk, gf) = k.pair(r2.sqrt());
+                let sj = &fs[j];
+                let vj = sj.vol;
+                let du = [sj.u[0] - ui[0], sj.u[1] - ui[1]];
                 r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
-                let a = momentum::pressure_pair(inv_rho, pi + f.p[j], gf, dx, dy, vj);
+                let a = momentum::pressure_pair(inv_rho, pi + sj.p, gf, dx, dy, vj);
                 r.ax += a[0];
                 r.ay += a[1];
                 let fij = gf * r2 / (r2 + eta2);
                 if t.delta_sph {
-                    dsum += continuity::delta_pair(rhoi, f.rho[j], gi, grad_rho[j], fij, dx, dy, vj);
+                    dsum += continuity::delta_pair(rhoi, sj.rho, gi, sj.g, fij, dx, dy, vj);
                 }
                 if t.viscosity {
                     let a = momentum::viscous_pair(nu_i, fij, [-du[0], -du[1]], vj);
                     r.ax += a[0];
                     r.ay += a[1];
                 }
-                if t.artificial_viscosity && (fs_i || fsr[j]) {
+                if t.artificial_viscosity && (fs_i || sj.fs) {
                     let a = momentum::artificial_viscosity_pair(av_coef, du, gf, dx, dy, r2, eta2, vj);
                     r.ax += a[0];
                     r.ay += a[1];
                 }
-                if let Some(ft) = ft {
-                    let norm = if lap_on { 2.0 / (ci + geo[j].lap_norm) } else { 1.0 };
-                    r.dtemp += norm * energy::conduction_pair(kappa_i, fij, ti, ft[j], vj);
+                if HEAT {
+                    let [tj, cj] = fheat[j];
+                    let norm = if lap_on { 2.0 / (ci + cj) } else { 1.0 };
+                    r.dtemp += norm * energy::conduction_pair(kappa_i, fij, ti, tj, vj);
                 }
-                if shift_on {
-                    let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, f.mass[j], rhoi, f.rho[j]);
+                if SHIFT {
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, f.mass[j], rhoi, sj.rho);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
             });
-            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, |j, dx, dy, r2| {
-                let rr = r2.sqrt();
-                let gf = k.grad_factor(rr);
-                let vj = w.mass[j] / w.rho[j];
+            fw.for_each(i, &w.x, &w.y, xi, yi, r2max, #[inline(always)] |j, dx, dy, r2| {
+                let (wk, gf) = k.pair(r2.sqrt());
+                let sj = &ws[j];
+                let vj = sj.vol;
                 // continuity sees the wall's own velocity (Adami 2012)
-                let du = [w.vx[j] - ui[0], w.vy[j] - ui[1]];
+                let du = [sj.u[0] - ui[0], sj.u[1] - ui[1]];
                 r.drho += continuity::divergence_pair(rhoi, du, gf, dx, dy, vj);
-                let a = momentum::pressure_pair(inv_rho, pi + w.p[j], gf, dx, dy, vj);
+                let a = momentum::pressure_pair(inv_rho, pi + sj.p, gf, dx, dy, vj);
                 r.ax += a[0];
                 r.ay += a[1];
                 let fij = gf * r2 / (r2 + eta2);
                 if t.viscosity {
-                    let a = momentum::viscous_pair(nu_i, fij, [ui[0] - wl.visc_vx[j], ui[1] - wl.visc_vy[j]], vj);
+                    let a = momentum::viscous_pair(nu_i, fij, [ui[0] - sj.g[0], ui[1] - sj.g[1]], vj);
                     r.ax += a[0];
                     r.ay += a[1];
                 }
@@ -540,15 +623,18 @@ impl Scheme {
                     r.ax += a[0];
                     r.ay += a[1];
                 }
-                if let (Some(_), Some(d)) = (ft, dirichlet) {
-                    if !d[j].is_nan() {
-                        let di = dx * wl.nx[j] + dy * wl.ny[j] - wl.depth[j];
-                        let tg = energy::dirichlet_pair_temperature(ti, d[j], wl.depth[j], di, wl.spacing);
+                // adiabatic ghosts (T_w NaN) exchange no heat: no conduction pairs, as at the
+                // free surface (a zero normal flux, and heat conserved exactly)
+                if HEAT {
+                    let [tw, nx, ny, depth] = wheat[j];
+                    if !tw.is_nan() {
+                        let di = dx * nx + dy * ny - depth;
+                        let tg = energy::dirichlet_pair_temperature(ti, tw, depth, di, spacing);
                         r.dtemp += energy::conduction_pair(kappa_i, fij, ti, tg, vj) / ci;
                     }
                 }
-                if shift_on {
-                    let sp = shifting::shifting_pair(k.w(rr), inv_w_dx, gf, dx, dy, w.mass[j], rhoi, w.rho[j]);
+                if SHIFT {
+                    let sp = shifting::shifting_pair(wk, inv_w_dx, gf, dx, dy, w.mass[j], rhoi, sj.rho);
                     r.shift[0] += sp[0];
                     r.shift[1] += sp[1];
                 }
