@@ -6,14 +6,16 @@
 
 Reads the frame of DIR (a `thermosph run` directory) nearest the requested t*, and compares
 the fluid pressure with ρ0 g (η(x) − y), η(x) the local free-surface height: the highest fluid
-particle (plus Δx/2) in columns of width 2Δx. Only particles at least `--depth-h` kernel
+particle (plus Δx/2) in columns of width 2Δx; in the columns over a body (its x-extent) the
+highest water is the body's gap or a film on its top, not the pool's surface, and η there is
+interpolated linearly from the nearest free columns on either side. Only particles at least `--depth-h` kernel
 supports (2h each) below η(x) count ("away from the free surface", where the kernel is not cut).
 Prints and returns the relative L2 error and the largest relative deviation, and the state of
 motion of the water (largest and mass-weighted rms speed, kinetic energy per metre).
 
 `--openfoam`: the same check on an interFoam dam-break case (openfoam_ref/dam_break_cylinder,
 its work directory): the field directory nearest t*; η(x) the highest alpha = 0.5 point (faces
-interpolated) in columns of width `--column` (m); water cells (alpha ≥ 0.99) at least `--depth`
+interpolated) in columns of width `--column` (m), bridged over the bodies as above; water cells (alpha ≥ 0.99) at least `--depth`
 (m) below η count, volume-weighted; the gauge pressure is p less the air's pressure at η(x)
 (a straight-line fit p(y) over the cells with alpha < 0.01: the air's own weight).
 """
@@ -33,13 +35,39 @@ import plot_frames  # noqa: E402
 OF_DAM_BREAK = os.path.join(os.path.dirname(HERE), "openfoam_ref", "dam_break_cylinder")
 
 
-def hydrostatic_error(x, y, p, rho0, g, dx, depth):
+def bridge_bodies(eta, width, spans):
+    """η of the columns (width `width`, column k over [k w, (k + 1) w]) that overlap a body's
+    x-extent (spans: (x_min, x_max) each) interpolated from the nearest free columns."""
+    eta = np.asarray(eta, dtype=float).copy()
+    k = np.arange(len(eta))
+    blocked = np.zeros(len(eta), bool)
+    for a, b in spans:
+        blocked |= ((k + 1) * width > a) & (k * width < b)
+    free = np.isfinite(eta) & ~blocked
+    if blocked.any() and free.any():
+        centres = (k + 0.5) * width
+        eta[blocked] = np.interp(centres[blocked], centres[free], eta[free])
+    return eta
+
+
+def body_spans(case):
+    """(x_min, x_max) of each body of a case (circle: centre ± D/2; square: centre ± side/2)."""
+    out = []
+    for b in case.get("body", []):
+        half = 0.5 * (b["diameter"] if b.get("shape") == "circle" else b.get("side", 0.0))
+        if half > 0.0:
+            out.append((b["center"][0] - half, b["center"][0] + half))
+    return out
+
+
+def hydrostatic_error(x, y, p, rho0, g, dx, depth, spans=()):
     """(relative L2 error, max relative error, particles used) of p against ρ0 g (η − y)."""
     x, y, p = map(np.asarray, (x, y, p))
     col = np.floor(x / (2.0 * dx)).astype(int)
     eta = np.full(col.max() + 1, -np.inf)
     np.maximum.at(eta, col, y)
-    surf = eta[col] + 0.5 * dx
+    eta = bridge_bodies(eta + 0.5 * dx, 2.0 * dx, spans)
+    surf = eta[col]
     use = y < surf - depth
     exact = rho0 * g * (surf[use] - y[use])
     err = p[use] - exact
@@ -54,7 +82,7 @@ def motion(vx, vy, mass):
             "kinetic_energy": float(0.5 * (m * v2).sum())}
 
 
-def openfoam_error(cx, cy, vol, p, alpha, surface, rho0, g, column, depth):
+def openfoam_error(cx, cy, vol, p, alpha, surface, rho0, g, column, depth, spans=()):
     """(relative L2, max relative, cells used) of an interFoam pressure field against
     ρ0 g (η − y); `surface` the (x, y) alpha = 0.5 points (see the module text)."""
     cx, cy, vol, p, alpha = map(np.asarray, (cx, cy, vol, p, alpha))
@@ -62,6 +90,7 @@ def openfoam_error(cx, cy, vol, p, alpha, surface, rho0, g, column, depth):
     ncol = int(np.floor(max(cx.max(), sx.max()) / column)) + 1
     eta = np.full(ncol, -np.inf)
     np.maximum.at(eta, np.floor(sx / column).astype(int), sy)
+    eta = bridge_bodies(eta, column, spans)
     air = alpha < 0.01
     slope, icpt = np.polyfit(cy[air], p[air], 1) if air.sum() > 1 else (0.0, 0.0)
     e = eta[np.floor(cx / column).astype(int)]
@@ -78,15 +107,20 @@ def check_openfoam(case_dir, t_star=47.63, depth=0.04, column=0.02):
         sys.path.insert(0, OF_DAM_BREAK)
     import dam_break_case as dbc
     import dam_break_post as post
-    t, d = min(post.time_dirs(case_dir), key=lambda td: abs(dbc.tstar_of_t(td[0]) - t_star))
+    import json
+    with open(os.path.join(case_dir, "case_info.json")) as fh:
+        scene = dbc.CASE_NAMES[json.load(fh)["case"]]
+    t, d = min(post.time_dirs(case_dir), key=lambda td: abs(dbc.tstar_of_t(td[0], scene) - t_star))
     mesh = post.CaseMesh(case_dir)
     field = lambda name: post.read_field(os.path.join(case_dir, d, name), mesh.n)  # noqa: E731
     alpha, p, u = np.array(field("alpha.water")), np.array(field("p")), np.array(field("U"))
     c, vol = np.array(mesh.C), np.array(mesh.V) / dbc.SPAN
+    half = {"cylinder": dbc.R_CYL, "square": dbc.HALF_SQ}
+    spans = [(x - half[kind], x + half[kind]) for kind, (x, _y) in dbc.SCENES[scene]]
     e2, emax, n = openfoam_error(c[:, 0], c[:, 1], vol, p, alpha, post.surface_points(mesh, alpha),
-                                 dbc.RHO_W, dbc.G, column, depth)
+                                 dbc.RHO_W, dbc.G, column, depth, spans)
     water = alpha >= 0.5
-    out = {"t": t, "t_star": dbc.tstar_of_t(t), "relative_l2": e2, "max_relative": emax, "cells": n}
+    out = {"t": t, "t_star": dbc.tstar_of_t(t, scene), "relative_l2": e2, "max_relative": emax, "cells": n}
     out.update(motion(u[water, 0], u[water, 1], dbc.RHO_W * (alpha * vol)[water]))
     return out
 
@@ -102,7 +136,8 @@ def check(run_dir, t_star=47.63, depth_h=1.0):
     h = case["numerics"]["h_over_dx"] * dx
     g = abs(case["material"]["gravity"][1])
     rho0 = case["material"]["rho0"]
-    e2, emax, n = hydrostatic_error(fr["x"][fl], fr["y"][fl], fr["pressure"][fl], rho0, g, dx, depth_h * 2.0 * h)
+    e2, emax, n = hydrostatic_error(fr["x"][fl], fr["y"][fl], fr["pressure"][fl], rho0, g, dx, depth_h * 2.0 * h,
+                                    body_spans(case))
     out = {"t": t, "t_star": t * factor, "relative_l2": e2, "max_relative": emax, "particles": n}
     out.update(motion(fr["vx"][fl], fr["vy"][fl], fr["mass"][fl]))
     return out

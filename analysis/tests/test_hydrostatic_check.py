@@ -70,3 +70,29 @@ def test_openfoam_wave_pressure_is_measured_against_the_local_surface():
 def test_motion_of_the_water():
     m = hc.motion([3.0, 0.0], [4.0, 0.0], [1.0, 3.0])
     assert m["max_speed"] == 5.0 and abs(m["rms_speed"] - 2.5) < 1e-12 and abs(m["kinetic_energy"] - 12.5) < 1e-12
+
+
+def test_columns_over_a_body_take_the_pool_surface_from_their_neighbours():
+    # pool 0.3 deep; a body spanning x in [0.4, 0.6] with its bottom at 0.1 and its top above
+    # the water: under it the highest water is the gap's roof (0.1), not the surface
+    dx = 0.01
+    x, y = column(depth=0.3)
+    under_body = (x > 0.4) & (x < 0.6) & (y > 0.1)
+    x, y = x[~under_body], y[~under_body]
+    p = 1000 * 9.81 * (0.3 - y)
+    e2, _, n_bridged = hc.hydrostatic_error(x, y, p, 1000.0, 9.81, dx, 0.04, spans=[(0.4, 0.6)])
+    assert e2 < 1e-12
+    e2_raw, _, _ = hc.hydrostatic_error(x, y, p, 1000.0, 9.81, dx, 0.04)
+    assert e2_raw > 0.1   # without the bridge the gap's roof is taken as the surface
+    assert n_bridged > 0
+
+
+def test_bridge_interpolates_between_the_free_columns():
+    eta = np.array([1.0, 1.0, 5.0, 5.0, 3.0, 3.0])
+    out = hc.bridge_bodies(eta, 1.0, [(2.2, 3.5)])
+    assert np.allclose(out[[0, 1, 4, 5]], [1.0, 1.0, 3.0, 3.0])
+    # columns 2 and 3 overlap the span: linear between column 1 (centre 1.5, η 1) and 4 (4.5, 3)
+    assert np.allclose(out[2:4], [1.0 + 2.0 / 3.0, 1.0 + 4.0 / 3.0])
+    spans = hc.body_spans({"body": [{"shape": "circle", "center": [1.5, 0.2], "diameter": 0.2},
+                                    {"shape": "square", "center": [1.9, 0.2], "side": 0.2}]})
+    assert np.allclose(spans, [(1.4, 1.6), (1.8, 2.0)])
