@@ -22,6 +22,8 @@ pub struct RunState {
     pub energy0: f64,
     pub heat0: Option<f64>,
     pub max_rho_dev: f64,
+    /// −∞ before the first output row, +∞ where the initial energy is 0 (a stream from rest).
+    #[serde(with = "extended")]
     pub max_energy_rise: f64,
     pub max_penetration: f64,
     pub t_violation: f64,
@@ -49,6 +51,36 @@ pub struct RunState {
     pub flux_sum: Vec<f64>,
     #[serde(default)]
     pub flux_rows: usize,
+}
+
+/// An f64 that may be non-finite: JSON has no such number, so it is written as a string
+/// ("inf", "-inf", "NaN"). A `null`, written for it by earlier versions, reads as NaN, which the
+/// running maxima (`f64::max`) ignore: as −∞ before the first row, and +∞ comes back at the next.
+mod extended {
+    use serde::{de::Error, Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+        if v.is_finite() {
+            s.serialize_f64(*v)
+        } else {
+            s.serialize_str(&v.to_string())
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Value {
+            Number(f64),
+            Text(String),
+            Null(()),
+        }
+        match Value::deserialize(d)? {
+            Value::Number(v) => Ok(v),
+            Value::Text(t) => t.parse().map_err(|_| D::Error::custom(format!("`{t}` is not a number"))),
+            Value::Null(()) => Ok(f64::NAN),
+        }
+    }
 }
 
 const ARRAYS: usize = 9;
@@ -102,4 +134,50 @@ pub fn read(dir: &Path) -> Result<(RunState, Particles), String> {
         f.temperature = Some(col(9));
     }
     Ok((st, f))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A checkpoint.json as a cylinder run at rest at t = 0 writes it (before the first row).
+    const STATE: &str = r#"{"t": 0.0, "step": 0, "n_fluid0": 4, "mass0": 179.12, "energy0": 0.0, "heat0": 0.0,
+        "max_rho_dev": 0.0, "max_energy_rise": "-inf", "max_penetration": 0.0, "t_violation": 0.0,
+        "wall_seconds": 0.5, "phase_seconds": [0.1, 0.2, 0.3, 0.4, 0.5], "list_builds": 0,
+        "wall_corrections": 0, "heat_integral": [0.0, 0.0], "frames": [], "series_rows": 0, "n": 0,
+        "with_temperature": false, "open_mass": [0.0, 0.0], "flux_sum": [], "flux_rows": 0}"#;
+
+    fn state(max_energy_rise: f64) -> RunState {
+        RunState { max_energy_rise, ..serde_json::from_str(STATE).unwrap() }
+    }
+
+    /// Every value comes back bit for bit, non-finite ones too (a resumed run must continue
+    /// from exactly the state written).
+    #[test]
+    fn state_round_trips() {
+        let dir = tempfile::tempdir().unwrap();
+        for v in [f64::INFINITY, f64::NEG_INFINITY, 0.1 + 0.2, 0.20369440414365433] {
+            let mut st = state(v);
+            st.open_mass = [0.20369440414365433, 0.3055202308415218];
+            write(dir.path(), &st, &Particles::new(false)).unwrap();
+            let (back, _) = read(dir.path()).unwrap();
+            assert_eq!(back.max_energy_rise, v);
+            assert_eq!(back.open_mass, st.open_mass);
+            assert_eq!(serde_json::to_string(&back).unwrap(), serde_json::to_string(&st).unwrap());
+        }
+        let nan = state(f64::NAN);
+        write(dir.path(), &nan, &Particles::new(false)).unwrap();
+        assert!(read(dir.path()).unwrap().0.max_energy_rise.is_nan());
+    }
+
+    /// A checkpoint of an earlier version holds `null` for a non-finite maximum: it reads.
+    #[test]
+    fn null_maximum_reads_as_nan() {
+        assert_eq!(state(0.0).max_energy_rise, 0.0);
+        let text = STATE.replace(r#""max_energy_rise": "-inf""#, r#""max_energy_rise": null"#);
+        assert!(text.contains("null"));
+        let st: RunState = serde_json::from_str(&text).unwrap();
+        assert!(st.max_energy_rise.is_nan());
+        assert_eq!(st.max_energy_rise.max(0.5), 0.5);
+    }
 }
