@@ -51,6 +51,17 @@ pub struct RunState {
     pub flux_sum: Vec<f64>,
     #[serde(default)]
     pub flux_rows: usize,
+    /// A run initialised from another (module `remap`): the source and its time, where this
+    /// run's clock started.
+    #[serde(default)]
+    pub initialised_from: Option<crate::remap::Origin>,
+}
+
+impl RunState {
+    /// Start of the run's own segment: 0, or the source's time of an initialised run.
+    pub fn t_start(&self) -> f64 {
+        self.initialised_from.as_ref().map_or(0.0, |o| o.t)
+    }
 }
 
 /// An f64 that may be non-finite: JSON has no such number, so it is written as a string
@@ -112,7 +123,7 @@ pub fn write(dir: &Path, st: &RunState, f: &Particles) -> io::Result<()> {
 /// Reads the checkpoint of `dir`; Err says what is missing or inconsistent.
 pub fn read(dir: &Path) -> Result<(RunState, Particles), String> {
     let meta = dir.join("checkpoint.json");
-    let text = fs::read_to_string(&meta).map_err(|e| format!("no checkpoint to resume from in {} ({e})", dir.display()))?;
+    let text = fs::read_to_string(&meta).map_err(|e| format!("no checkpoint in {} ({e})", dir.display()))?;
     let st: RunState = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", meta.display()))?;
     let bytes = fs::read(dir.join("checkpoint.bin")).map_err(|e| format!("{}: {e}", dir.join("checkpoint.bin").display()))?;
     let arrays = ARRAYS + st.with_temperature as usize;

@@ -191,9 +191,10 @@ impl CylinderCoefficients {
         Some(CylinderCoefficients { force: 0.5 * c.material.rho0 * speed * speed * d, heat, diameter: d, speed })
     }
 
-    /// Start of the statistics window: the second half of the run.
-    pub fn window_start(t_end: f64) -> f64 {
-        0.5 * t_end
+    /// Start of the statistics window: the second half of the run's own segment [t0, t_end]
+    /// (t0 = 0, or the source's time of an initialised run).
+    pub fn window_start(t0: f64, t_end: f64) -> f64 {
+        t0 + 0.5 * (t_end - t0)
     }
 }
 

@@ -13,6 +13,7 @@ pub mod neighbours;
 pub mod operators;
 pub mod output;
 pub mod particles;
+pub mod remap;
 pub mod run;
 pub mod scene;
 pub mod scheme;

@@ -23,6 +23,11 @@ enum Cmd {
         /// the case's t_end or --t-end; outputs after the checkpoint are written again.
         #[arg(long, value_name = "DIR", conflicts_with = "out")]
         resume: Option<PathBuf>,
+        /// Start from the state of the run in DIR (same case but for numerics.dx and
+        /// output.t_end): its checkpoint interpolated onto this run's particles, the clock at
+        /// its time.
+        #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+        init_from: Option<PathBuf>,
         /// Output directory (default: out/<case name>).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -47,7 +52,7 @@ enum Cmd {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let cmd = cli.cmd.unwrap_or(Cmd::Run { case: Some(cases::DEFAULT.into()), resume: None, out: None, dx: None, t_end: None, threads: None, quiet: false });
+    let cmd = cli.cmd.unwrap_or(Cmd::Run { case: Some(cases::DEFAULT.into()), resume: None, init_from: None, out: None, dx: None, t_end: None, threads: None, quiet: false });
     match cmd {
         Cmd::List => {
             for (name, text) in cases::SHIPPED {
@@ -67,7 +72,7 @@ fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
-        Cmd::Run { case, resume, out, dx, t_end, threads, quiet } => {
+        Cmd::Run { case, resume, init_from, out, dx, t_end, threads, quiet } => {
             if let Some(n) = threads {
                 if n == 0 {
                     eprintln!("error: --threads must be at least 1");
@@ -97,11 +102,14 @@ fn main() -> ExitCode {
                 eprintln!("error: {case} with the command-line overrides: {e}");
                 return ExitCode::from(2);
             }
-            let result = match resume {
-                Some(dir) => run::resume(&c, &run::RunOptions { out: dir, progress: !quiet }, &mut |_, _| {}),
-                None => {
-                    let out = out.unwrap_or_else(|| PathBuf::from("out").join(&c.case.name));
-                    run::run(&c, &run::RunOptions { out, progress: !quiet })
+            let result = match (resume, init_from) {
+                (Some(dir), _) => run::resume(&c, &run::RunOptions { out: dir, progress: !quiet }, &mut |_, _| {}),
+                (None, src) => {
+                    let opts = run::RunOptions { out: out.unwrap_or_else(|| PathBuf::from("out").join(&c.case.name)), progress: !quiet };
+                    match src {
+                        Some(src) => run::init_from(&c, &opts, &src, &mut |_, _| {}),
+                        None => run::run(&c, &opts),
+                    }
                 }
             };
             match result {

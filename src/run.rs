@@ -43,15 +43,16 @@ pub struct RunReport {
     pub out: PathBuf,
 }
 
-/// Output times: series rows every `interval`, frames every `frame_every` rows and at the
-/// listed frame times; all are hit exactly by the time step.
+/// Output times from `t0` (the run's start, with a frame) on: series rows every `interval`,
+/// frames every `frame_every` rows and at the listed frame times; all are hit exactly by the
+/// time step.
 struct Schedule {
     times: Vec<(f64, bool)>,
     next: usize,
 }
 
 impl Schedule {
-    fn new(c: &Case) -> Schedule {
+    fn new(c: &Case, t0: f64) -> Schedule {
         let o = &c.output;
         let mut v: Vec<(f64, bool)> = Vec::new();
         let n = (o.t_end / o.interval + 1e-9).floor() as usize;
@@ -80,6 +81,8 @@ impl Schedule {
             }
         }
         v.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        v.retain(|&(t, _)| t > t0 + 1e-9 * o.interval);
+        v.insert(0, (t0, true));
         Schedule { times: v, next: 0 }
     }
 }
@@ -92,7 +95,21 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, String> {
 /// As `run`, calling `observe(scene, scheme)` at every output time (after the row is written):
 /// validation tests compute their errors from the state itself.
 pub fn run_observed(case: &Case, opts: &RunOptions, observe: &mut dyn FnMut(&Scene, &Scheme)) -> Result<RunReport, String> {
-    run_from(case, opts, false, observe)
+    run_from(case, opts, Start::New, observe)
+}
+
+/// Runs a case from the state of the run in `dir` (its checkpoint, interpolated onto this case's
+/// particles, module `remap`), from that state's time to `output.t_end`.
+pub fn init_from(case: &Case, opts: &RunOptions, dir: &std::path::Path, observe: &mut dyn FnMut(&Scene, &Scheme)) -> Result<RunReport, String> {
+    run_from(case, opts, Start::From(dir), observe)
+}
+
+/// How a run starts: from the case's initial state, from its own checkpoint, or from another run.
+#[derive(Clone, Copy)]
+enum Start<'a> {
+    New,
+    Resume,
+    From(&'a std::path::Path),
 }
 
 /// Continues the run in `opts.out` from its last checkpoint (module `checkpoint`) to
@@ -104,14 +121,14 @@ pub fn resume(case: &Case, opts: &RunOptions, observe: &mut dyn FnMut(&Scene, &S
     if stored.to_toml() != case.to_toml() {
         return Err(format!("cannot resume: the case differs from the run's case.toml in {} (only output.t_end may change)", opts.out.display()));
     }
-    run_from(case, opts, true, observe)
+    run_from(case, opts, Start::Resume, observe)
 }
 
-fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn FnMut(&Scene, &Scheme)) -> Result<RunReport, String> {
+fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMut(&Scene, &Scheme)) -> Result<RunReport, String> {
     let mut scene = Scene::new(case)?;
     let mut scheme = Scheme::new(&scene);
     let mut integ = Integrator::default();
-    let mut sched = Schedule::new(case);
+    let resuming = matches!(start, Start::Resume);
     let t_end = case.output.t_end;
     let g = case.material.gravity;
     let t_star_scale = case.output.t_star_length.map(|l| (g[0].hypot(g[1]) / l).sqrt());
@@ -120,7 +137,7 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
     let t_ref = case.fluid.iter().filter_map(|b| b.temperature).fold(f64::INFINITY, f64::min);
     let t_bounds = crate::diagnostics::temperature_bounds(case);
     let (mut st, mut out) = if resuming {
-        let (st, fluid) = checkpoint::read(&opts.out)?;
+        let (st, fluid) = checkpoint::read(&opts.out).map_err(|e| format!("cannot resume: {e}"))?;
         if fluid.temperature.is_some() != heat_cols {
             return Err("cannot resume: the checkpoint and the case disagree on heat".into());
         }
@@ -136,15 +153,17 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
             [ob.mass_in, ob.mass_out] = st.open_mass;
         }
         let out = RunOutput::reopen(&opts.out, st.frames.clone(), st.series_rows).map_err(|e| format!("cannot resume from {}: {e}", opts.out.display()))?;
-        // the outputs from the checkpoint's time on are written again
-        sched.next = sched.times.iter().position(|&(t, _)| t >= st.t - 1e-9 * case.output.interval).unwrap_or(sched.times.len());
         (st, out)
     } else {
+        let origin = match start {
+            Start::From(dir) => Some(crate::remap::from_run(dir, case, &mut scene)?),
+            _ => None,
+        };
         let out = RunOutput::create(&opts.out).map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
         out.write_case(&case.to_toml()).map_err(|e| e.to_string())?;
         let tot0 = totals(&scene);
         let st = RunState {
-            t: 0.0,
+            t: scene.t,
             step: 0,
             n_fluid0: crate::boundary::open::fluid_count(&scene.fluid),
             mass0: tot0.mass,
@@ -166,9 +185,14 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
             open_mass: [0.0; 2],
             flux_sum: Vec::new(),
             flux_rows: 0,
+            initialised_from: origin,
         };
         (st, out)
     };
+    let mut sched = Schedule::new(case, st.t_start());
+    // a resumed run writes the outputs from its checkpoint's time on again
+    sched.next = sched.times.iter().position(|&(t, _)| t >= st.t - 1e-9 * case.output.interval).unwrap_or(sched.times.len());
+    let window_start = crate::diagnostics::CylinderCoefficients::window_start(st.t_start(), t_end);
     if resuming {
         out.write_case(&case.to_toml()).map_err(|e| e.to_string())?;
     }
@@ -282,7 +306,7 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
                 row.extend([("cd", l.fx() / c.force), ("cl", l.fy() / c.force)]);
                 if let Some(q) = c.heat {
                     row.push(("nu_mean", l.heat / q));
-                    if t >= crate::diagnostics::CylinderCoefficients::window_start(t_end) - 1e-9 * case.output.interval {
+                    if t >= window_start - 1e-9 * case.output.interval {
                         if let Ok(flux) = crate::diagnostics::surface_heat_flux(&scene, &scheme, 0, NU_BINS) {
                             st.flux_sum.resize(flux.len(), 0.0);
                             for (acc, (_, q)) in st.flux_sum.iter_mut().zip(&flux) {
@@ -375,6 +399,9 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
             "wall_velocity_corrections": integ.wall_corrections,
         },
     });
+    if let Some(o) = &st.initialised_from {
+        summary["initialised_from"] = json!(o);
+    }
     if let (Some(h0), Some(h1)) = (st.heat0, crate::diagnostics::heat(&scene, t_ref)) {
         let supplied: f64 = scheme.heat_integral.iter().sum();
         let m = &mut summary["metrics"];
@@ -386,7 +413,7 @@ fn run_from(case: &Case, opts: &RunOptions, resuming: bool, observe: &mut dyn Fn
     }
     if let Some(c) = &coefficients {
         let series = std::fs::read_to_string(opts.out.join("series.csv")).map_err(|e| e.to_string())?;
-        let stats = crate::diagnostics::wake_statistics(&series, crate::diagnostics::CylinderCoefficients::window_start(t_end), c);
+        let stats = crate::diagnostics::wake_statistics(&series, window_start, c);
         let m = &mut summary["metrics"];
         for (k, v) in stats {
             m[k] = json!(v);

@@ -1,6 +1,7 @@
 //! Checkpoint and resume (`thermosph run --resume DIR`): a run stopped at a checkpoint and
 //! continued gives the same numbers, bit for bit, as the uninterrupted run.
 
+mod common;
 use thermosph::case::Case;
 use thermosph::run::{resume, run, RunOptions};
 
@@ -61,16 +62,7 @@ fn resumed_run_matches_uninterrupted_run() {
 #[test]
 fn resumed_run_with_open_boundaries_matches() {
     // a cylinder in the uniform stream: buffers filled and emptied, mass counters, reordering
-    let mut full = Case::parse(thermosph::cases::shipped("uniform_stream").unwrap()).unwrap();
-    full.fluid[0].exclude_bodies = true;
-    full.body.push(thermosph::case::Body {
-        shape: thermosph::case::Shape::Circle,
-        center: [0.8, 0.5],
-        diameter: Some(0.3),
-        side: None,
-        condition: thermosph::case::WallCondition::NoSlip,
-        temperature: None,
-    });
+    let mut full = common::stream_past_cylinder();
     full.output.t_end = 0.6;
     full.output.frame_every = 3;
     let (_tmp, a, b, _) = whole_and_resumed(&full, 0.3);

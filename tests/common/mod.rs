@@ -9,6 +9,22 @@ pub fn shipped(name: &str) -> Case {
     Case::parse(thermosph::cases::shipped(name).unwrap()).unwrap()
 }
 
+/// The uniform stream with a cylinder (D = 0.3, no-slip) at x = 0.8: buffers filled and emptied,
+/// mass counters, reordering, and the Cd and Cl columns of a cylinder in a stream.
+pub fn stream_past_cylinder() -> Case {
+    let mut c = shipped("uniform_stream");
+    c.fluid[0].exclude_bodies = true;
+    c.body.push(thermosph::case::Body {
+        shape: thermosph::case::Shape::Circle,
+        center: [0.8, 0.5],
+        diameter: Some(0.3),
+        side: None,
+        condition: thermosph::case::WallCondition::NoSlip,
+        temperature: None,
+    });
+    c
+}
+
 /// Run options writing into `dir/run`, without progress output.
 pub fn opts(dir: &tempfile::TempDir) -> RunOptions {
     RunOptions { out: dir.path().join("run"), progress: false }
