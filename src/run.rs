@@ -156,7 +156,13 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         (st, out)
     } else {
         let origin = match start {
-            Start::From(dir) => Some(crate::remap::from_run(dir, case, &mut scene)?),
+            Start::From(dir) => {
+                let canonical = |d: &std::path::Path| std::fs::canonicalize(d).ok();
+                if canonical(dir).is_some_and(|d| canonical(&opts.out) == Some(d)) {
+                    return Err(format!("cannot initialise from {}: it is the output directory (give another --out)", dir.display()));
+                }
+                Some(crate::remap::from_run(dir, case, &mut scene)?)
+            }
             _ => None,
         };
         let out = RunOutput::create(&opts.out).map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;

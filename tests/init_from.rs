@@ -281,6 +281,10 @@ fn initialisation_errors() {
         assert!(e.contains("does not exceed the source's time"), "{e}");
     }
     assert!(!out.exists(), "a refused initialisation left {}", out.display());
+    // the source as the output directory (the default out/<case> of both runs)
+    let e = init_from(&fine, &opts(&src), &src, &mut |_, _| {}).unwrap_err();
+    assert!(e.contains("it is the output directory"), "{e}");
+    assert_eq!(thermosph::checkpoint::read(&src).unwrap().0.t, t_src);
 }
 
 /// The command line: --init-from runs; with --resume it is refused (exit code 2).
