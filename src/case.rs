@@ -402,6 +402,17 @@ impl Case {
         Ok(case)
     }
 
+    /// Whether `other` is the same run set-up as `self` in every key but `output.t_end` (and
+    /// `numerics.dx` when `any_dx`): what `--resume` and `--init-from` accept.
+    pub fn same_setup(&self, other: &Case, any_dx: bool) -> bool {
+        let mut o = other.clone();
+        o.output.t_end = self.output.t_end;
+        if any_dx {
+            o.numerics.dx = self.numerics.dx;
+        }
+        o.to_toml() == self.to_toml()
+    }
+
     pub fn to_toml(&self) -> String {
         toml::to_string(self).expect("a case always serialises")
     }

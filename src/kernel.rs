@@ -35,13 +35,10 @@ impl Kernel {
     /// W(r).
     #[inline(always)]
     pub fn w(&self, r: f64) -> f64 {
-        let q = r * self.inv_h;
-        if q >= 2.0 {
+        if r * self.inv_h >= 2.0 {
             return 0.0;
         }
-        let a = 1.0 - 0.5 * q;
-        let a2 = a * a;
-        self.alpha * a2 * a2 * (2.0 * q + 1.0)
+        self.pair(r).0
     }
 
     /// dW/dr (≤ 0).
@@ -66,12 +63,10 @@ impl Kernel {
     /// `(dW/dr)/r`, so that `∇_i W_ij = grad_factor(r) · r_ij`; finite at r = 0.
     #[inline(always)]
     pub fn grad_factor(&self, r: f64) -> f64 {
-        let q = r * self.inv_h;
-        if q >= 2.0 {
+        if r * self.inv_h >= 2.0 {
             return 0.0;
         }
-        let a = 1.0 - 0.5 * q;
-        self.grad_coef * a * a * a
+        self.pair(r).1
     }
 
     /// `(W(r), grad_factor(r))` from one q, for a pair within the support (r² < 4h², as the

@@ -76,10 +76,7 @@ pub fn from_run(dir: &Path, case: &Case, scene: &mut Scene) -> Result<Origin, St
     if st.with_temperature != src_case.physics.heat {
         return Err(fail("the checkpoint and its case.toml disagree on heat".into()));
     }
-    let mut same = src_case.clone();
-    same.numerics.dx = case.numerics.dx;
-    same.output.t_end = case.output.t_end;
-    if same.to_toml() != case.to_toml() {
+    if !case.same_setup(&src_case, true) {
         return Err(fail("the source's case differs from the case in more than numerics.dx and output.t_end".into()));
     }
     if case.output.t_end <= st.t {

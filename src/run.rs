@@ -116,9 +116,8 @@ enum Start<'a> {
 /// `case.output.t_end`. The case must be the run's own (`case.toml` there) up to `t_end`.
 pub fn resume(case: &Case, opts: &RunOptions, observe: &mut dyn FnMut(&Scene, &Scheme)) -> Result<RunReport, String> {
     let stored = std::fs::read_to_string(opts.out.join("case.toml")).map_err(|e| format!("cannot resume: no case.toml in {} ({e})", opts.out.display()))?;
-    let mut stored = Case::parse(&stored).map_err(|e| format!("cannot resume: {}/case.toml: {e}", opts.out.display()))?;
-    stored.output.t_end = case.output.t_end;
-    if stored.to_toml() != case.to_toml() {
+    let stored = Case::parse(&stored).map_err(|e| format!("cannot resume: {}/case.toml: {e}", opts.out.display()))?;
+    if !case.same_setup(&stored, false) {
         return Err(format!("cannot resume: the case differs from the run's case.toml in {} (only output.t_end may change)", opts.out.display()));
     }
     run_from(case, opts, Start::Resume, observe)
