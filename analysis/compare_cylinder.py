@@ -117,16 +117,16 @@ def sph_metrics(run_dir, t_min=None):
         series = common.read_series(run_dir)
         t = series["t"]
         t0 = t_min if t_min is not None else 0.5 * (t[0] + t[-1])
-        if not common.finite(metrics.get("cd_mean")) and "cd" in series:
+        if "cd_mean" not in metrics and "cd" in series:
             metrics["cd_mean"] = common.time_average(t, series["cd"], t0)
             computed.append("cd_mean")
-        if not common.finite(metrics.get("cl_amplitude")) and "cl" in series:
+        if "cl_amplitude" not in metrics and "cl" in series:
             metrics["cl_amplitude"] = common.amplitude(t, series["cl"], t0)
             computed.append("cl_amplitude")
-        if not common.finite(metrics.get("strouhal")) and "cl" in series:
+        if "strouhal" not in metrics and "cl" in series:
             metrics["strouhal"] = common.strouhal(t, series["cl"], t_min=t0)
             computed.append("strouhal")
-        if not common.finite(metrics.get("nu_mean")) and "nu_mean" in series:
+        if "nu_mean" not in metrics and "nu_mean" in series:
             metrics["nu_mean"] = common.time_average(t, series["nu_mean"], t0)
             computed.append("nu_mean")
     if not common.finite(metrics.get("recirculation_length")) and "dx" in summary:

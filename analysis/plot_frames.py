@@ -22,7 +22,8 @@ Written into --out-dir (default DIR/figures), each path printed on stdout:
     Dirichlet wall temperatures to the highest of the body and wall temperatures), or by speed
     |u| (m/s, 0 to the largest over the selected frames) when heat is off;
   * `<case>_pressure_tstar_<t*>.png` at t* = 2.43 and 47.63 when selected (the paper's fig. 6;
-    range from the frame in kPa, --symmetric for +-max|p| with a diverging map, --p-range to fix
+    range from the frame in kPa, or the pressure coefficient Cp = (p − p0)/(½ ρ0 U²) when the
+    case has an inflow of speed U; --symmetric for +-max|p| with a diverging map, --p-range to fix
     it);
   * `<case>_<field>_panels.png`: all selected frames in one figure with one colour bar (the
     paper's figs. 5, 7, 8), when there are 2 to MAX_PANELS of them.
@@ -56,6 +57,23 @@ MARKER_SCALE = 1.4
 BODY_COLOUR = "0.55"
 FIELDS = ("temperature", "pressure", "speed")
 UNITS = {"temperature": "T (K)", "pressure": "p (kPa)", "speed": "|u| (m/s)"}
+CP_LABEL = "Cp = (p − p0) / (½ ρ0 U²)"
+
+
+def stream_scale(case: dict) -> Optional[Tuple[float, float]]:
+    """(p0, ½ ρ0 U²) of a body in a stream (a case with an inflow of speed U > 0), whose
+    pressure is drawn as the coefficient Cp = (p − p0)/(½ ρ0 U²); None otherwise (kPa)."""
+    for ob in case.get("open_boundary", []) or []:
+        if ob.get("kind") == "inflow":
+            u = math.hypot(*[float(v) for v in ob.get("velocity", (0.0, 0.0))])
+            rho0 = float(case.get("material", {}).get("rho0", 0.0))
+            if u > 0 and rho0 > 0:
+                return float(case.get("numerics", {}).get("p0", 0.0)), 0.5 * rho0 * u * u
+    return None
+
+
+def unit_label(case: dict, field: str) -> str:
+    return CP_LABEL if field == "pressure" and stream_scale(case) else UNITS[field]
 
 
 # --------------------------------------------------------------------------------------------
@@ -218,11 +236,15 @@ def drawn(frame: dict) -> np.ndarray:
     return frame["fluid"] | (frame["kind"] == 2)
 
 
-def field_values(frame: dict, field: str) -> np.ndarray:
+def field_values(frame: dict, field: str, case: Optional[dict] = None) -> np.ndarray:
+    """The drawn particles' values: T (K), |u|, p in kPa, or Cp for a body in a stream."""
     fl = drawn(frame)
     if field == "temperature":
         return frame["temperature"][fl]
     if field == "pressure":
+        sc = stream_scale(case or {})
+        if sc is not None:
+            return (frame["pressure"][fl] - sc[0]) / sc[1]
         return frame["pressure"][fl] / 1000.0
     if field == "speed":
         return frame["speed"][fl]
@@ -238,7 +260,7 @@ def colour_range(case: dict, frames: Sequence[dict], field: str, symmetric: bool
             return r
     if field == "pressure" and p_range is not None:
         return float(p_range[0]), float(p_range[1])
-    vals = np.concatenate([field_values(f, field) for f in frames])
+    vals = np.concatenate([field_values(f, field, case) for f in frames])
     vals = vals[np.isfinite(vals)]
     if not len(vals):
         return 0.0, 1.0
@@ -275,7 +297,7 @@ def marker_size(ax, dx: float, scale: float = MARKER_SCALE) -> float:
 def _draw_particles(ax, case, frame, field, vmin, vmax, cmap, dx, width, height, window=None):
     pad = max(1.5 * dx, 0.01 * max(width, height))
     fl = drawn(frame)
-    v = field_values(frame, field)
+    v = field_values(frame, field, case)
     order = np.argsort(v, kind="stable") if field == "temperature" else slice(None)
     sc = ax.scatter(frame["x"][fl][order], frame["y"][fl][order], c=v[order], s=1.0,
                     marker="o", linewidths=0, cmap=cmap, vmin=vmin, vmax=vmax, zorder=2)
@@ -313,7 +335,7 @@ def plot_frame(frame: dict, case: dict, path: str, field: str = "temperature",
     sc = _draw_particles(ax, case, frame, field, vmin, vmax,
                          cmap or default_cmap(field, symmetric), dx, width, height, window)
     cb = fig.colorbar(sc, ax=ax, shrink=0.9, pad=0.02)
-    cb.set_label(UNITS[field])
+    cb.set_label(unit_label(case, field))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     name = case.get("case", {}).get("name", "")
@@ -357,7 +379,7 @@ def plot_panels(frames: Sequence[dict], t_stars: Sequence[float], case: dict, pa
         if k // ncols == nrows - 1 or k + ncols >= n:
             ax.set_xlabel("x (m)")
     cb = fig.colorbar(scs[0], ax=axes.ravel().tolist(), shrink=0.8, pad=0.02)
-    cb.set_label(UNITS[field])
+    cb.set_label(unit_label(case, field))
     name = case.get("case", {}).get("name", "")
     fig.suptitle("%s, %s" % (name, field) if name else field)
     s = marker_size(axes.ravel()[0], dx)
@@ -445,7 +467,7 @@ def main(argv=None):
     ap.add_argument("--symmetric", action="store_true",
                     help="pressure colour range +-max|p| with a diverging colour map")
     ap.add_argument("--p-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
-                    help="fixed pressure colour range in kPa")
+                    help="fixed pressure colour range in kPa (Cp for a body in a stream)")
     ap.add_argument("--cmap", default=None, help="colour map of the main field "
                     "(default jet for temperature and pressure, viridis for speed)")
     ap.add_argument("--dpi", type=int, default=150)

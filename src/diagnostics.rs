@@ -198,15 +198,25 @@ impl CylinderCoefficients {
     }
 }
 
+/// Largest spread of the shedding periods (standard deviation over mean), `wake_statistics`.
+pub const MAX_PERIOD_SPREAD: f64 = 0.1;
+/// Hysteresis of the lift up-crossings, as a fraction of the largest excursion.
+pub const HYSTERESIS: f64 = 0.3;
+
 /// Wake statistics from the `series.csv` text over `t ≥ t0` (SPEC §5): `cd_mean`,
 /// `cl_amplitude`, `strouhal`, `nu_mean`, `shedding_periods`. Periods are counted between lift
-/// up-crossings of the window's mean lift, with a hysteresis of 10% of the largest excursion
+/// up-crossings of the window's mean lift, with a hysteresis of `HYSTERESIS` (30%) of the largest excursion
 /// (acoustic noise does not count): an up-crossing is the last interpolated crossing before the
-/// lift rises above +10% after having been below −10%. With at least two up-crossings the
+/// lift rises above +30% after having been below −30% (noise of up to 30% of the excursion
+/// does not make a period). With at least two up-crossings the
 /// statistics cover the whole periods between the first and the last (St = periods D/(U
 /// span), Cl amplitude the mean of (max − min)/2 per period, Cd and Nu time means over the
 /// periods); otherwise (a steady wake) Cd and Nu are means over the window, the Cl amplitude is
-/// (max − min)/2 over it and St is None.
+/// (max − min)/2 over it and St is None. The up-crossings count as periods only if they
+/// repeat: with three or more, the spread of the periods (`period_spread`, standard deviation
+/// over mean) must not exceed `MAX_PERIOD_SPREAD`; an irregular lift (noise, a wake that only
+/// meanders) is treated as a steady wake.
+
 pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(&'static str, Option<f64>)> {
     let mut lines = series.lines();
     let head: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
@@ -226,7 +236,7 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
     };
     let n = rows.len() - 1;
     let cl_mean = mean(il, 0, n);
-    let eps = 0.1 * cl.iter().map(|v| (v - cl_mean).abs()).fold(0.0, f64::max);
+    let eps = HYSTERESIS * cl.iter().map(|v| (v - cl_mean).abs()).fold(0.0, f64::max);
     let mut ups: Vec<(f64, usize)> = Vec::new();
     let (mut armed, mut cross) = (false, None);
     for i in 1..rows.len() {
@@ -243,6 +253,16 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
             }
             armed = false;
         }
+    }
+    // spread of the periods (standard deviation over mean): shedding repeats itself, noise
+    // that happens to cross the hysteresis band does not
+    let spread = (ups.len() >= 3).then(|| {
+        let p: Vec<f64> = ups.windows(2).map(|w| w[1].0 - w[0].0).collect();
+        let m = p.iter().sum::<f64>() / p.len() as f64;
+        (p.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / p.len() as f64).sqrt() / m
+    });
+    if spread.is_some_and(|s| s > MAX_PERIOD_SPREAD) {
+        ups.clear();
     }
     let (a, b, periods) = if ups.len() >= 2 { (ups[0].1, ups[ups.len() - 1].1, ups.len() - 1) } else { (0, n, 0) };
     let amplitude = if periods > 0 {
@@ -262,6 +282,7 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
         ("nu_mean", inu.map(|k| mean(k, a, b))),
         ("shedding_periods", Some(periods as f64)),
         ("statistics_from", Some(t[a])),
+        ("period_spread", spread),
     ]
 }
 
@@ -325,11 +346,30 @@ mod tests {
         assert!((m["strouhal"].unwrap() - f).abs() < 1e-4, "{m:?}");
         assert!((m["cl_amplitude"].unwrap() - 0.3).abs() < 1e-3, "{m:?}");
         assert!((m["cd_mean"].unwrap() - 1.4).abs() < 1e-4, "{m:?}");
-        assert_eq!(m["shedding_periods"], Some(9.0));
+        // up-crossings at 5k − 0.24: 54.76 … 94.76 (99.76 rises to +30% only after t = 100)
+        assert_eq!(m["shedding_periods"], Some(8.0));
         // a steady wake: no period, means over the window
         let steady: String = std::iter::once("t,cd,cl\n".to_string()).chain((0..=100).map(|k| format!("{},2.0,0.0\n", k as f64 * 0.1))).collect();
         let m: std::collections::HashMap<_, _> = super::wake_statistics(&steady, 5.0, &c).into_iter().collect();
         assert_eq!((m["strouhal"], m["cd_mean"], m["cl_amplitude"]), (None, Some(2.0), Some(0.0)));
+        // a sine under noise of a fifth of its amplitude still sheds; noise alone does not
+        let mut seed = 12345u64;
+        let mut noise = move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let (mut noisy, mut pure_noise) = (String::from("t,cd,cl\n"), String::from("t,cd,cl\n"));
+        for k in 0..=2000 {
+            let t = 0.05 * k as f64;
+            let e = 0.12 * noise();
+            noisy.push_str(&format!("{t},1.4,{}\n", 0.3 * (2.0 * std::f64::consts::PI * f * t).sin() + e));
+            pure_noise.push_str(&format!("{t},1.4,{}\n", e));
+        }
+        let m: std::collections::HashMap<_, _> = super::wake_statistics(&noisy, 50.0, &c).into_iter().collect();
+        assert!((m["strouhal"].unwrap() - f).abs() < 0.01 * f && m["period_spread"].unwrap() < super::MAX_PERIOD_SPREAD, "{m:?}");
+        let m: std::collections::HashMap<_, _> = super::wake_statistics(&pure_noise, 50.0, &c).into_iter().collect();
+        assert!(m["period_spread"].unwrap() > super::MAX_PERIOD_SPREAD, "{m:?}");
+        assert_eq!((m["strouhal"], m["shedding_periods"]), (None, Some(0.0)), "{m:?}");
     }
 
     #[test]

@@ -207,6 +207,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
     let body_cols: Vec<[String; 3]> = (0..case.body.len()).map(|b| [format!("fx_{b}"), format!("fy_{b}"), format!("q_{b}")]).collect();
     let wall0 = st.wall_seconds;
     let start = Instant::now();
+    let step0 = scene.step; // a resumed run's rate counts this segment's steps only
     let bar = progress_bar(opts.progress, t_end);
     let mut last_line = Instant::now();
     let mut failure: Option<String> = None;
@@ -362,10 +363,10 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         }
         if let Some(b) = &bar {
             b.set_position((1000.0 * scene.t / t_end.max(1e-300)) as u64);
-            b.set_message(format!("t = {:.4e}, step {}, {:.0} steps/s", scene.t, scene.step, scene.step as f64 / start.elapsed().as_secs_f64()));
+            b.set_message(format!("t = {:.4e}, step {}, {:.0} steps/s", scene.t, scene.step, (scene.step - step0) as f64 / start.elapsed().as_secs_f64()));
         } else if opts.progress && last_line.elapsed().as_secs() >= 30 {
             last_line = Instant::now();
-            eprintln!("t = {:.4e} / {:.4e}, step {}, {:.0} steps/s", scene.t, t_end, scene.step, scene.step as f64 / start.elapsed().as_secs_f64());
+            eprintln!("t = {:.4e} / {:.4e}, step {}, {:.0} steps/s", scene.t, t_end, scene.step, (scene.step - step0) as f64 / start.elapsed().as_secs_f64());
         }
     }
     if let Some(b) = bar {

@@ -242,6 +242,22 @@ def test_colour_ranges_of_pressure_and_speed(run):
     assert pf.colour_range(case, [fr], "speed") == pytest.approx((0.0, 5.0))
 
 
+def test_pressure_of_a_body_in_a_stream_is_drawn_as_cp(run):
+    fr = pf.read_frame(os.path.join(run, "frames", "frame_00000.vtu"))
+    case = dict(pf.read_case(run))
+    case["open_boundary"] = [{"kind": "outflow", "side": "right"},
+                             {"kind": "inflow", "side": "left", "velocity": [2.0, 0.0]}]
+    case["material"] = dict(case.get("material", {}), rho0=1000.0)
+    case["numerics"] = dict(case.get("numerics", {}), p0=1000.0)
+    # p from -2 to 6 kPa: Cp = (p - 1000)/(0.5 * 1000 * 4)
+    assert pf.stream_scale(case) == pytest.approx((1000.0, 2000.0))
+    assert pf.colour_range(case, [fr], "pressure") == pytest.approx((-1.5, 2.5))
+    assert pf.unit_label(case, "pressure").startswith("Cp")
+    assert pf.unit_label(case, "speed") == pf.UNITS["speed"]
+    case["open_boundary"] = [{"kind": "outflow", "side": "right"}]
+    assert pf.stream_scale(case) is None
+
+
 def test_marker_size_tiles_the_axes():
     plt = pf._mpl()
     fig = plt.figure(figsize=(4, 4), dpi=100)
