@@ -8,7 +8,9 @@ published values.
 SPH_DIR: run directories as written by `thermosph run` (summary.json with `metrics`,
 series.csv, nu_local.csv). Metrics missing from summary.json are computed from series.csv over
 t >= t_min (default: the second half of the run): Cd mean, Cl amplitude (half peak-to-peak,
-averaged over whole periods), Strouhal number (upward crossings), mean Nu.
+averaged over whole periods), Strouhal number (upward crossings), mean Nu; the recirculation
+length L/D is the mean over the frames of the statistics window (summary.json's
+`statistics_from`, or t_min), with their number and spread.
 
 --ref: the root of the reference results; the meshes found in REF/re<RE>/{coarse,medium,fine}
 are shown, and the finest one is the reference for the relative errors; the change from the
@@ -88,21 +90,32 @@ def body_centre(run_dir):
     return float(c[0]), float(c[1])
 
 
-def sph_recirculation_length(run_dir, dx):
-    """L/D from the last frame of an SPH run (the reference's rule: the first change of u on the
-    centre line from negative to positive behind the rear, x = 0.5); None without frames."""
+def sph_recirculation_length(run_dir, dx, t_min=None):
+    """L/D of an SPH run by the reference's rule (the first change of u on the centre line from
+    negative to positive behind the rear, x = 0.5), averaged over the frames at t >= t_min
+    (default: the last frame only): a single frame carries the acoustic ringing of the channel
+    (±5% at Re = 20). Returns (mean, number of frames, standard deviation over them), or None
+    without frames."""
     pvd = os.path.join(run_dir, "frames.pvd")
     if not os.path.exists(pvd):
         return None
     frames = common.read_pvd(pvd)
     if not frames:
         return None
-    frame = common.read_frame(frames[-1][1])
+    chosen = [p for t, p in frames if t_min is not None and t >= t_min - 1e-9] or [frames[-1][1]]
     # coordinates relative to the cylinder's centre (the reference has it at the origin)
     cx, cy = body_centre(run_dir)
-    frame = dict(frame, x=frame["x"] - cx, y=frame["y"] - cy)
-    xs, us = centreline_u(frame, dx)
-    return recirculation_length(list(xs), list(us)) if len(xs) else None
+    values = []
+    for path in chosen:
+        frame = common.read_frame(path)
+        frame = dict(frame, x=frame["x"] - cx, y=frame["y"] - cy)
+        xs, us = centreline_u(frame, dx)
+        lr = recirculation_length(list(xs), list(us)) if len(xs) else None
+        if lr is not None:
+            values.append(lr)
+    if not values:
+        return None
+    return float(np.mean(values)), len(values), float(np.std(values))
 
 
 def sph_metrics(run_dir, t_min=None):
@@ -131,11 +144,16 @@ def sph_metrics(run_dir, t_min=None):
             computed.append("nu_mean")
     if not common.finite(metrics.get("recirculation_length")) and "dx" in summary:
         try:
-            lr = sph_recirculation_length(run_dir, float(summary["dx"]))
+            t_stats = metrics.get("statistics_from")
+            if t_min is not None or not common.finite(t_stats):
+                t_stats = t0 if series is not None else None
+            lr = sph_recirculation_length(run_dir, float(summary["dx"]), t_stats)
         except (OSError, ValueError, KeyError, ImportError):
             lr = None
         if lr is not None:
-            metrics["recirculation_length"] = lr
+            metrics["recirculation_length"] = lr[0]
+            metrics["recirculation_length_frames"] = lr[1]
+            metrics["recirculation_length_std"] = lr[2]
             computed.append("recirculation_length")
     nu_local = None
     if os.path.exists(os.path.join(run_dir, "nu_local.csv")):
@@ -256,7 +274,16 @@ def markdown(result, sph, refs):
         lines.append("| " + " | ".join(row) + " |")
     lines.append("")
     if any(s["computed"] for s in sph):
-        lines.append("\\* computed from series.csv (the run's summary.json has no value).")
+        lines.append("\\* computed from series.csv (the run's summary.json has no value); L/D: the "
+                     "mean over the frames of the statistics window.")
+        lines.append("")
+    for x in sph:
+        m = x["metrics"]
+        if "recirculation_length_frames" in m:
+            lines.append("- %s: L/D over %d frame(s), standard deviation %s"
+                         % (x["label"], m["recirculation_length_frames"],
+                            _fmt(m["recirculation_length_std"])))
+    if any("recirculation_length_frames" in x["metrics"] for x in sph):
         lines.append("")
     lines.append("## Relative errors of the SPH runs")
     lines.append("")

@@ -402,13 +402,15 @@ impl Case {
         Ok(case)
     }
 
-    /// Whether `other` is the same run set-up as `self` in every key but `output.t_end` (and
-    /// `numerics.dx` when `any_dx`): what `--resume` and `--init-from` accept.
-    pub fn same_setup(&self, other: &Case, any_dx: bool) -> bool {
+    /// Whether `other` is the same run set-up as `self` in every key but `output.t_end` (`--resume`)
+    /// or, when `init`, in every key but `numerics.dx` and the `[output]` section (`--init-from`:
+    /// a new run, which may write its rows and frames at other times).
+    pub fn same_setup(&self, other: &Case, init: bool) -> bool {
         let mut o = other.clone();
         o.output.t_end = self.output.t_end;
-        if any_dx {
+        if init {
             o.numerics.dx = self.numerics.dx;
+            o.output = self.output.clone();
         }
         o.to_toml() == self.to_toml()
     }

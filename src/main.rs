@@ -23,8 +23,8 @@ enum Cmd {
         /// the case's t_end or --t-end; outputs after the checkpoint are written again.
         #[arg(long, value_name = "DIR", conflicts_with = "out")]
         resume: Option<PathBuf>,
-        /// Start from the state of the run in DIR (same case but for numerics.dx and
-        /// output.t_end): its checkpoint interpolated onto this run's particles, the clock at
+        /// Start from the state of the run in DIR (same case but for numerics.dx and the
+        /// [output] section): its checkpoint interpolated onto this run's particles, the clock at
         /// its time.
         #[arg(long, value_name = "DIR", conflicts_with = "resume")]
         init_from: Option<PathBuf>,

@@ -77,7 +77,7 @@ pub fn from_run(dir: &Path, case: &Case, scene: &mut Scene) -> Result<Origin, St
         return Err(fail("the checkpoint and its case.toml disagree on heat".into()));
     }
     if !case.same_setup(&src_case, true) {
-        return Err(fail("the source's case differs from the case in more than numerics.dx and output.t_end".into()));
+        return Err(fail("the source's case differs from the case in more than numerics.dx and [output]".into()));
     }
     if case.output.t_end <= st.t {
         return Err(fail(format!("t_end = {} does not exceed the source's time t = {} (give a later --t-end)", case.output.t_end, st.t)));

@@ -263,7 +263,12 @@ fn initialisation_errors() {
     let mut other = fine.clone();
     other.numerics.delta = 0.05;
     let e = fails(&other, &src);
-    assert!(e.contains("differs from the case in more than numerics.dx and output.t_end"), "{e}");
+    assert!(e.contains("differs from the case in more than numerics.dx and [output]"), "{e}");
+    // rows and frames at other times are accepted for a new run, not for a resumed one
+    let mut other_output = fine.clone();
+    other_output.output.frame_every += 3;
+    other_output.output.interval *= 0.5;
+    assert!(other_output.same_setup(&c, true) && !other_output.same_setup(&c, false));
     // heat on against a source without heat
     let mut hot = fine.clone();
     hot.physics.heat = true;
