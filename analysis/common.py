@@ -257,6 +257,28 @@ def amplitude(t, y, t_min: Optional[float] = None) -> float:
     return float(np.mean(amps)) if len(amps) else math.nan
 
 
+_trapezoid = getattr(np, "trapezoid", None) or getattr(np, "trapz")  # numpy >= 2 / older
+
+
+def fundamental_amplitude(t, y, t0: float, t1: float, periods: int) -> float:
+    """Amplitude of the first harmonic of y over [t0, t1], which holds `periods` whole periods:
+    2 |integral (y - mean) exp(-i w t) dt| / (t1 - t0), w = 2 pi periods / (t1 - t0), by the
+    trapezoidal rule on the samples (y interpolated linearly at t0 and t1). Uncorrelated noise
+    averages out of it (thermosph's `cl_fundamental` is the same measure)."""
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if not (t1 > t0) or periods < 1:
+        return math.nan
+    inner = (t > t0) & (t < t1)
+    tt = np.concatenate([[t0], t[inner], [t1]])
+    yy = np.concatenate([[np.interp(t0, t, y)], y[inner], [np.interp(t1, t, y)]])
+    yy = yy - _trapezoid(yy, tt) / (t1 - t0)
+    w = 2.0 * math.pi * periods / (t1 - t0)
+    c = _trapezoid(yy * np.cos(w * tt), tt)
+    s = _trapezoid(yy * np.sin(w * tt), tt)
+    return 2.0 * math.hypot(c, s) / (t1 - t0)
+
+
 def rms(t, y, t0: Optional[float] = None, t1: Optional[float] = None) -> float:
     """Root mean square of the fluctuation about the time mean."""
     m = time_average(t, y, t0, t1)

@@ -39,8 +39,9 @@ from extract import recirculation_length  # noqa: E402  (the reference's rule, o
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_REF = os.path.join(REPO, "openfoam_ref", "results", "heated_cylinder")
 MESHES = ("coarse", "medium", "fine")
-QUANTITIES = ("cd_mean", "cl_amplitude", "strouhal", "nu_mean", "recirculation_length")
-LABELS = {"cd_mean": "mean Cd", "cl_amplitude": "Cl amplitude", "strouhal": "St",
+QUANTITIES = ("cd_mean", "cl_amplitude", "cl_fundamental", "strouhal", "nu_mean", "recirculation_length")
+LABELS = {"cd_mean": "mean Cd", "cl_amplitude": "Cl amplitude",
+          "cl_fundamental": "Cl amplitude, fundamental", "strouhal": "St",
           "nu_mean": "mean Nu", "recirculation_length": "L/D"}
 
 # /work/shared/reference/cylinder_literature.md (unbounded domain; the channel's 10 % blockage
@@ -55,6 +56,7 @@ LITERATURE = {
     100: {"cd_mean": (1.32, 1.35, "Henderson 1995; Park, Kwon & Choi 1998 (paper: 1.36, its SPH 1.33)"),
           "strouhal": (0.164, 0.167, "Williamson 1996; Henderson 1995"),
           "cl_amplitude": (0.31, 0.33, "sqrt(2) x rms 0.220-0.230, Posdziech & Grundmann 2007"),
+          "cl_fundamental": (0.31, 0.33, "sqrt(2) x rms 0.220-0.230, Posdziech & Grundmann 2007"),
           "nu_mean": (4.49, 5.34, "correlations; Churchill-Bernstein 5.18")},
 }
 
@@ -174,6 +176,11 @@ def reference_runs(ref_root, re):
             continue
         m = common.read_metrics(d)
         series = common.read_series(d) if os.path.exists(os.path.join(d, "series.csv")) else None
+        w = m.get("window") or {}
+        if "cl_fundamental" not in m and series is not None and "cl" in series and \
+                common.finite(w.get("t_start")) and w.get("n_periods"):
+            m["cl_fundamental"] = common.fundamental_amplitude(
+                series["t"], series["cl"], w["t_start"], w["t_end"], int(w["n_periods"]))
         nl = common.read_nu_local(d, fold=True) if os.path.exists(os.path.join(d, "nu_local.csv")) else None
         out.append(dict(label=f"OpenFOAM {mesh}", mesh=mesh, dir=d, metrics=m, series=series,
                         nu_local=nl))

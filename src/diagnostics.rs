@@ -210,7 +210,8 @@ pub const HYSTERESIS: f64 = 0.3;
 /// lift rises above +30% after having been below −30% (noise of up to 30% of the excursion
 /// does not make a period). With at least two up-crossings the
 /// statistics cover the whole periods between the first and the last (St = periods D/(U
-/// span), Cl amplitude the mean of (max − min)/2 per period, Cd and Nu time means over the
+/// span), Cl amplitude the mean of (max − min)/2 per period and `cl_fundamental` the amplitude
+/// of the lift's first harmonic over them (noise does not raise it), Cd and Nu time means over the
 /// periods); otherwise (a steady wake) Cd and Nu are means over the window, the Cl amplitude is
 /// (max − min)/2 over it and St is None. The up-crossings count as periods only if they
 /// repeat: with three or more, the spread of the periods (`period_spread`, standard deviation
@@ -275,9 +276,30 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
         0.5 * (cl.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - cl.iter().cloned().fold(f64::INFINITY, f64::min))
     };
     let st = (periods > 0).then(|| periods as f64 * c.diameter / (c.speed * (ups[ups.len() - 1].0 - ups[0].0)));
+    // amplitude of the lift's fundamental over the whole periods, 2 |∫ (cl − mean) e^{−iωt} dt| / T:
+    // uncorrelated noise, which raises max − min, averages out of it
+    let fundamental = (periods > 0).then(|| {
+        let (t0, t1) = (ups[0].0, ups[ups.len() - 1].0);
+        let w = 2.0 * std::f64::consts::PI * periods as f64 / (t1 - t0);
+        let m = mean(il, a, b);
+        let (mut re, mut im) = (0.0, 0.0);
+        for i in a..b {
+            let (ta, tb) = (t[i].max(t0), t[i + 1].min(t1));
+            if tb <= ta {
+                continue;
+            }
+            // the lift interpolated linearly in the row interval, clipped to [t0, t1]
+            let at = |x: f64| cl[i] + (cl[i + 1] - cl[i]) * (x - t[i]) / (t[i + 1] - t[i]) - m;
+            let (fa, fb) = (at(ta), at(tb));
+            re += 0.5 * (fa * (w * ta).cos() + fb * (w * tb).cos()) * (tb - ta);
+            im += 0.5 * (fa * (w * ta).sin() + fb * (w * tb).sin()) * (tb - ta);
+        }
+        2.0 * re.hypot(im) / (t1 - t0)
+    });
     vec![
         ("cd_mean", Some(mean(id, a, b))),
         ("cl_amplitude", Some(amplitude)),
+        ("cl_fundamental", fundamental),
         ("strouhal", st),
         ("nu_mean", inu.map(|k| mean(k, a, b))),
         ("shedding_periods", Some(periods as f64)),
@@ -346,6 +368,7 @@ mod tests {
         assert!((m["strouhal"].unwrap() - f).abs() < 1e-4, "{m:?}");
         assert!((m["cl_amplitude"].unwrap() - 0.3).abs() < 1e-3, "{m:?}");
         assert!((m["cd_mean"].unwrap() - 1.4).abs() < 1e-4, "{m:?}");
+        assert!((m["cl_fundamental"].unwrap() - 0.3).abs() < 1e-3, "{m:?}");
         // up-crossings at 5k − 0.24: 54.76 … 94.76 (99.76 rises to +30% only after t = 100)
         assert_eq!(m["shedding_periods"], Some(8.0));
         // a steady wake: no period, means over the window
@@ -367,6 +390,9 @@ mod tests {
         }
         let m: std::collections::HashMap<_, _> = super::wake_statistics(&noisy, 50.0, &c).into_iter().collect();
         assert!((m["strouhal"].unwrap() - f).abs() < 0.01 * f && m["period_spread"].unwrap() < super::MAX_PERIOD_SPREAD, "{m:?}");
+        // max − min is raised by the noise (±0.06), the fundamental is not
+        assert!(m["cl_amplitude"].unwrap() > 0.33, "{m:?}");
+        assert!((m["cl_fundamental"].unwrap() - 0.3).abs() < 0.006, "{m:?}");
         let m: std::collections::HashMap<_, _> = super::wake_statistics(&pure_noise, 50.0, &c).into_iter().collect();
         assert!(m["period_spread"].unwrap() > super::MAX_PERIOD_SPREAD, "{m:?}");
         assert_eq!((m["strouhal"], m["shedding_periods"]), (None, Some(0.0)), "{m:?}");

@@ -39,6 +39,18 @@ def test_amplitude_and_rms_of_a_sine():
     assert len(a) >= 13
 
 
+def test_fundamental_amplitude_ignores_noise_and_harmonics():
+    t = np.arange(0.0, 60.0, 0.05)
+    w = 2 * np.pi * 0.2
+    rng = np.random.default_rng(7)
+    cl = 0.3 * np.sin(w * t + 0.3) + 0.02 * np.sin(3 * w * t) + 0.1 + 0.06 * rng.uniform(-1, 1, t.size)
+    # whole periods from t = 1.2 (off the samples) over 10 periods
+    a = common.fundamental_amplitude(t, cl, 1.2, 51.2, 10)
+    assert a == pytest.approx(0.3, abs=3e-3)
+    assert 0.5 * (cl.max() - cl.min()) > 0.33    # half peak-to-peak: raised by the noise
+    assert math.isnan(common.fundamental_amplitude(t, cl, 5.0, 5.0, 1))
+
+
 def test_time_average():
     t = np.linspace(0.0, 2.0, 201)
     assert common.time_average(t, 3.0 * t) == pytest.approx(3.0, rel=1e-12)
