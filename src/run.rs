@@ -150,6 +150,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         integ.wall_corrections = st.wall_corrections;
         if let Some(ob) = &mut scene.open {
             [ob.mass_in, ob.mass_out] = st.open_mass;
+            [ob.mt_in, ob.mt_out] = st.open_mt;
         }
         let out = RunOutput::reopen(&opts.out, st.frames.clone(), st.series_rows).map_err(|e| format!("cannot resume from {}: {e}", opts.out.display()))?;
         (st, out)
@@ -188,6 +189,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
             n: 0,
             with_temperature: heat_cols,
             open_mass: [0.0; 2],
+            open_mt: [0.0; 2],
             flux_sum: Vec::new(),
             flux_rows: 0,
             initialised_from: origin,
@@ -245,6 +247,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
                 st.n = scene.fluid.len();
                 if let Some(ob) = &scene.open {
                     st.open_mass = [ob.mass_in, ob.mass_out];
+                    st.open_mt = [ob.mt_in, ob.mt_out];
                 }
                 checkpoint::write(&opts.out, &st, &scene.fluid).map_err(|e| format!("cannot write the checkpoint in {}: {e}", opts.out.display()))?;
             }
@@ -296,6 +299,9 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
                 }
                 // ∫ Σ q dt over bodies and heated tank walls: the heat balance's other side
                 row.push(("heat_supplied", scheme.heat_integral.iter().sum()));
+                if let Some((hin, hout)) = advected_heat(&scene, t_ref) {
+                    row.extend([("heat_in", hin), ("heat_out", hout)]);
+                }
             }
             for (names, l) in body_cols.iter().zip(&scheme.body_loads) {
                 row.push((&names[0], l.fx()));
@@ -413,7 +419,14 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         let m = &mut summary["metrics"];
         m["heat_content_change"] = json!(h1.content - h0);
         m["heat_supplied"] = json!(supplied);
-        m["heat_balance_error_relative"] = json!((h1.content - h0 - supplied) / supplied.abs().max(f64::MIN_POSITIVE));
+        // open boundaries: the heat carried in and out through the buffers closes the balance
+        let (hin, hout) = advected_heat(&scene, t_ref).unwrap_or((0.0, 0.0));
+        if scene.open.is_some() {
+            m["heat_advected_in"] = json!(hin);
+            m["heat_advected_out"] = json!(hout);
+        }
+        let scale = supplied.abs().max(hin.abs()).max(hout.abs()).max(f64::MIN_POSITIVE);
+        m["heat_balance_error_relative"] = json!((h1.content - h0 - supplied - hin + hout) / scale);
         m["temperature_bounds"] = json!([t_bounds.0, t_bounds.1]);
         m["max_temperature_bound_violation"] = json!(st.t_violation);
     }
@@ -442,6 +455,14 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         Some(e) => Err(format!("{e}\n(outputs so far, and the state at the failure as the last frame, are in {})", opts.out.display())),
         None => Ok(RunReport { summary, out: opts.out.clone() }),
     }
+}
+
+/// Heat carried into and out of the domain through the open boundaries since the run (segment)
+/// started, Σ m c_p (T − T_ref) of the crossings (the reference of `heat_content`).
+fn advected_heat(scene: &Scene, t_ref: f64) -> Option<(f64, f64)> {
+    let ob = scene.open.as_ref()?;
+    let cp = scene.case.material.cp?;
+    Some((cp * (ob.mt_in - t_ref * ob.mass_in), cp * (ob.mt_out - t_ref * ob.mass_out)))
 }
 
 fn progress_bar(on: bool, t_end: f64) -> Option<indicatif::ProgressBar> {

@@ -143,6 +143,34 @@ fn stream_started_from_rest_becomes_uniform() {
     check_stream("stream from rest", &case, 4.0);
 }
 
+/// Heat carried through the buffers: a warm stream (310) replaced by the inflow's 300 over 1.5
+/// flow-through times (W = 2, t = 3). With conduction negligible (k/(ρ c_p U Δx) = 2·10⁻⁵) the
+/// fluid's heat changes by exactly what crossed the interfaces, Σ m c_p (T − T_ref) in minus
+/// out. With T_ref = 310: in, ρ U H t (−10) = −30; out, the cold front arriving at t = 2,
+/// −10 (the warm fluid before it carries 0); the content changes by −20 (the channel at 300).
+#[test]
+fn heat_carried_through_the_buffers_balances_the_heat_content() {
+    let mut case = shipped("uniform_stream");
+    case.physics.heat = true;
+    case.material.cp = Some(1.0);
+    case.material.conductivity = Some(1e-6);
+    case.fluid[0].temperature = Some(310.0);
+    case.open_boundary[0].temperature = Some(300.0);
+    case.output.t_end = 3.0;
+    case.validate().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    run_observed(&case, &opts(&dir), &mut |_: &Scene, _: &Scheme| {}).unwrap();
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("run/summary.json")).unwrap()).unwrap();
+    let m = &s["metrics"];
+    let (dh, hin, hout) = (m["heat_content_change"].as_f64().unwrap(), m["heat_advected_in"].as_f64().unwrap(), m["heat_advected_out"].as_f64().unwrap());
+    let err = m["heat_balance_error_relative"].as_f64().unwrap();
+    eprintln!("heat content change {dh:.6}, advected in {hin:.6}, out {hout:.6}, balance error {err:.2e} (of the largest term)");
+    assert!((hin + 30.0).abs() < 0.3, "advected in {hin}");
+    assert!((hout + 10.0).abs() < 0.3, "advected out {hout}");
+    assert!((dh + 20.0).abs() < 0.3, "heat content change {dh}");
+    assert!(err.abs() < 1e-4, "heat balance error {err}");
+}
+
 /// Zero-gradient extrapolation is exact for fields that vary along the interface only (linear in
 /// y): the Shepard mean at the mirror point, a lattice node of the fluid, is symmetric in y.
 /// Inflow: velocity prescribed, pressure extrapolated; outflow: velocity extrapolated, p = p0.

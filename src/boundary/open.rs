@@ -35,7 +35,8 @@
 //!
 //! Extrapolation (zero gradient): a buffer particle takes the Shepard mean
 //! `Σ_f f_f W V_f / Σ_f W V_f` of the fluid around its mirror point across the interface.
-//! Mass crossing each interface is counted as it crosses (`mass_in`, `mass_out`, cumulative).
+//! Mass crossing each interface is counted as it crosses (`mass_in`, `mass_out`, cumulative),
+//! and with it Σ m T (`mt_in`, `mt_out`): the heat carried through the buffers.
 
 use crate::case::{Case, OpenKind, Side};
 use crate::kernel::Kernel;
@@ -72,6 +73,9 @@ pub struct OpenBoundaries {
     /// Cumulative mass that entered through inflows and left through outflows.
     pub mass_in: f64,
     pub mass_out: f64,
+    /// Σ m T of the same crossings (heat on; else 0).
+    pub mt_in: f64,
+    pub mt_out: f64,
     /// Lattice rows of a buffer (the domain height over Δx).
     rows: usize,
     remove: Vec<bool>,
@@ -120,6 +124,8 @@ impl OpenBoundaries {
             mid: 0.5 * w,
             mass_in: 0.0,
             mass_out: 0.0,
+            mt_in: 0.0,
+            mt_out: 0.0,
             rows: (case.domain.height / dx).round() as usize,
             remove: Vec::new(),
             created: Vec::new(),
@@ -253,17 +259,20 @@ impl OpenBoundaries {
             let b = &self.buffers[bi];
             let d = (f.x[i] - b.face) * b.out;
             let m = f.mass[i];
+            let mt = m * f.temperature.as_ref().map_or(0.0, |t| t[i]);
             if f.kind[i] == Kind::Fluid as u8 {
                 if d >= 0.0 {
                     match b.kind {
                         OpenKind::Outflow => {
                             f.kind[i] = Kind::Buffer as u8;
                             self.mass_out += m;
+                            self.mt_out += mt;
                         }
                         OpenKind::Inflow => {
                             self.remove[i] = true;
                             removed = true;
                             self.mass_in -= m;
+                            self.mt_in -= mt;
                         }
                     }
                 }
@@ -274,8 +283,14 @@ impl OpenBoundaries {
             } else if d < 0.0 {
                 f.kind[i] = Kind::Fluid as u8;
                 match b.kind {
-                    OpenKind::Inflow => self.mass_in += m,
-                    OpenKind::Outflow => self.mass_out -= m,
+                    OpenKind::Inflow => {
+                        self.mass_in += m;
+                        self.mt_in += mt;
+                    }
+                    OpenKind::Outflow => {
+                        self.mass_out -= m;
+                        self.mt_out -= mt;
+                    }
                 }
             }
         }
