@@ -160,11 +160,32 @@ def sph_metrics(run_dir, t_min=None):
     nu_local = None
     if os.path.exists(os.path.join(run_dir, "nu_local.csv")):
         nu_local = common.read_nu_local(run_dir, fold=True)
+    balance = None
+    if series is not None and "mass_in" in series:
+        t_stats = metrics.get("statistics_from")
+        balance = open_balance(series, t_stats if common.finite(t_stats) and t_min is None else t0)
     label = os.path.basename(os.path.normpath(run_dir))
     if "dx" in summary:
         label += f" (dx={summary['dx']:g})"
     return dict(label=label, dir=run_dir, metrics=metrics, computed=computed, series=series,
-                nu_local=nu_local, summary=summary)
+                nu_local=nu_local, summary=summary, balance=balance)
+
+
+def open_balance(series, t0):
+    """Mass through the open boundaries over t >= t0 (in, out), the largest relative deviation
+    of the fluid particle count from its mean there, and the largest |rho/rho0 - 1| of the run."""
+    t = series["t"]
+    keep = t >= t0 - 1e-9
+    if not np.any(keep):
+        return None
+    mi, mo = series["mass_in"][keep], series["mass_out"][keep]
+    out = {"t0": float(t[keep][0]), "mass_in": float(mi[-1] - mi[0]), "mass_out": float(mo[-1] - mo[0])}
+    if "n_fluid" in series:
+        n = series["n_fluid"][keep]
+        out["count_deviation"] = float(np.max(np.abs(n - n.mean())) / n.mean())
+    if "max_density_deviation" in series:
+        out["max_density_deviation"] = float(np.max(series["max_density_deviation"]))
+    return out
 
 
 def reference_runs(ref_root, re):
@@ -201,6 +222,10 @@ def _pct(v):
     if not common.finite(v):
         return "–"
     return f"{100.0 * float(v):+.1f}%"
+
+
+def _abs_pct(v):
+    return f"{100.0 * float(v):.2f}%" if common.finite(v) else "–"
 
 
 def literature_error(value, lit):
@@ -316,14 +341,30 @@ def markdown(result, sph, refs):
     if costs:
         lines.append("## Cost of the SPH runs (summary.json)")
         lines.append("")
-        lines.append("| SPH run | D/Δx | fluid particles | steps | t_end | wall time (s) | threads | particle-steps/s |")
-        lines.append("|---|---|---|---|---|---|---|---|")
+        lines.append("| SPH run | D/Δx | fluid particles | from | steps | t_end | wall time (s) | threads | particle-steps/s |")
+        lines.append("|---|---|---|---|---|---|---|---|---|")
         for label, sm in costs:
             dx = sm.get("dx")
             res = f"{1.0 / dx:.0f}" if common.finite(dx) and dx > 0 else "–"
-            lines.append(f"| {label} | {res} | {sm.get('particles', '–')} | {sm.get('steps', '–')} | "
+            src = sm.get("initialised_from")
+            frm = (f"D/Δx = {1.0 / src['dx']:.0f} at t = {src['t']:g}" if src else "rest, t = 0")
+            lines.append(f"| {label} | {res} | {sm.get('particles', '–')} | {frm} | {sm.get('steps', '–')} | "
                          f"{_fmt(sm.get('t_end'))} | {_fmt(sm.get('wall_seconds'))} | {sm.get('threads', '–')} | "
                          f"{_fmt(sm.get('particle_steps_per_second'), 3)} |")
+        lines.append("")
+        lines.append("Wall time of a run started from another (`--init-from`) is its own segment's; "
+                     "the result's cost adds the source's.")
+        lines.append("")
+    bal = [(x["label"], x["balance"]) for x in sph if x.get("balance")]
+    if bal:
+        lines.append("## Open boundaries over the statistics window")
+        lines.append("")
+        lines.append("| SPH run | from t | mass in | mass out | out/in − 1 | fluid count, largest deviation from its mean | max \\|ρ/ρ0 − 1\\| (run) |")
+        lines.append("|---|---|---|---|---|---|---|")
+        for label, b in bal:
+            rel = b["mass_out"] / b["mass_in"] - 1.0 if b["mass_in"] else math.nan
+            lines.append(f"| {label} | {_fmt(b['t0'])} | {b['mass_in']:.3f} | {b['mass_out']:.3f} | {_pct(rel)} | "
+                         f"{_abs_pct(b.get('count_deviation'))} | {_abs_pct(b.get('max_density_deviation'))} |")
         lines.append("")
     for q, e in result["quantities"].items():
         if e["literature_note"]:

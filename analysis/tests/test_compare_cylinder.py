@@ -69,7 +69,7 @@ def test_compare_end_to_end_known_errors(tmp_path):
     assert "+5.0%" in md and "-5.0%" in md and "OpenFOAM fine" in md
     # the cost row of the run, from its summary.json
     s = common.read_summary(str(sph))
-    assert f"| {label} | {1 / s['dx']:.0f} | {s['particles']} | {s['steps']} |" in md
+    assert f"| {label} | {1 / s['dx']:.0f} | {s['particles']} | rest, t = 0 | {s['steps']} |" in md
     assert f"{s['particle_steps_per_second']:.3g} |" in md
     assert "recirculation" not in md.lower() or "L/D" not in md
 
@@ -148,3 +148,17 @@ def test_body_centre_from_the_case(tmp_path):
     (tmp_path / "case.toml").write_text('[[body]]\nshape = "circle"\ncenter = [6.0, 5.0]\ndiameter = 1.0\n')
     assert compare_cylinder.body_centre(str(tmp_path)) == (6.0, 5.0)
     assert compare_cylinder.body_centre(str(tmp_path / "none")) == (0.0, 0.0)
+
+
+def test_open_balance_over_the_window():
+    t = np.linspace(0.0, 10.0, 101)
+    series = {"t": t, "mass_in": 2.0 * t, "mass_out": 2.0 * t - 0.01 * np.maximum(t - 5.0, 0.0),
+              "n_fluid": np.where(t > 7.0, 1010.0, 1000.0), "max_density_deviation": 0.003 + 0.0 * t}
+    b = compare_cylinder.open_balance(series, 5.0)
+    assert b["t0"] == pytest.approx(5.0)
+    assert b["mass_in"] == pytest.approx(10.0) and b["mass_out"] == pytest.approx(9.95)
+    # counts 1000 (t = 5..7, 21 rows) and 1010 (30 rows): mean 1005.88, largest deviation 5.88
+    n = series["n_fluid"][t >= 5.0 - 1e-9]
+    assert b["count_deviation"] == pytest.approx(np.max(np.abs(n - n.mean())) / n.mean())
+    assert b["max_density_deviation"] == pytest.approx(0.003)
+    assert compare_cylinder.open_balance(series, 11.0) is None
