@@ -157,8 +157,8 @@ def test_open_balance_over_the_window():
     b = compare_cylinder.open_balance(series, 5.0)
     assert b["t0"] == pytest.approx(5.0)
     assert b["mass_in"] == pytest.approx(10.0) and b["mass_out"] == pytest.approx(9.95)
-    # counts 1000 (t = 5..7, 21 rows) and 1010 (30 rows): mean 1005.88, largest deviation 5.88
-    n = series["n_fluid"][t >= 5.0 - 1e-9]
-    assert b["count_deviation"] == pytest.approx(np.max(np.abs(n - n.mean())) / n.mean())
+    # counts 1000 (t = 5..7, 21 rows) and 1010 (30 rows)
+    mean = (21 * 1000.0 + 30 * 1010.0) / 51
+    assert b["count_deviation"] == pytest.approx((mean - 1000.0) / mean)
     assert b["max_density_deviation"] == pytest.approx(0.003)
     assert compare_cylinder.open_balance(series, 11.0) is None
