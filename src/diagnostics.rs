@@ -224,6 +224,7 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
     let col = |n: &str| head.iter().position(|h| *h == n);
     let (Some(it), Some(id), Some(il)) = (col("t"), col("cd"), col("cl")) else { return Vec::new() };
     let inu = col("nu_mean");
+    let (icp, icv) = (col("cd_pressure"), col("cd_viscous"));
     let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).filter(|r: &Vec<f64>| r.len() == head.len() && r[it] >= t0).collect();
     if rows.len() < 2 {
         return Vec::new();
@@ -302,6 +303,8 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
         ("cl_fundamental", fundamental),
         ("strouhal", st),
         ("nu_mean", inu.map(|k| mean(k, a, b))),
+        ("cd_pressure_mean", icp.map(|k| mean(k, a, b))),
+        ("cd_viscous_mean", icv.map(|k| mean(k, a, b))),
         ("shedding_periods", Some(periods as f64)),
         ("statistics_from", Some(t[a])),
         ("period_spread", spread),

@@ -315,7 +315,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
             }
             if let Some(c) = &coefficients {
                 let l = &scheme.body_loads[0];
-                row.extend([("cd", l.fx() / c.force), ("cl", l.fy() / c.force)]);
+                row.extend([("cd", l.fx() / c.force), ("cl", l.fy() / c.force), ("cd_pressure", l.fx_pressure / c.force), ("cd_viscous", l.fx_viscous / c.force)]);
                 if let Some(q) = c.heat {
                     row.push(("nu_mean", l.heat / q));
                     if t >= window_start - 1e-9 * case.output.interval {

@@ -68,6 +68,17 @@ fn resumed_run_with_open_boundaries_matches() {
     let (_tmp, a, b, _) = whole_and_resumed(&full, 0.3);
     let series = read(&a, "series.csv");
     assert!(series.lines().next().unwrap().contains("mass_in,mass_out,n_fluid"));
+    // the drag's pressure and viscous parts add up to it, and cd = 2 fx_0/(ρ0 U² D)
+    let head: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let col = |n: &str| head.iter().position(|h| *h == n).unwrap();
+    let (fx, cd, cdp, cdv) = (col("fx_0"), col("cd"), col("cd_pressure"), col("cd_viscous"));
+    let q = 0.5 * full.material.rho0 * 1.0 * 0.3;
+    for line in series.lines().skip(2) {
+        let r: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+        assert!((r[cdp] + r[cdv] - r[cd]).abs() <= 1e-12 * r[cd].abs().max(1.0), "{line}");
+        assert!((r[fx] / q - r[cd]).abs() <= 1e-12 * r[cd].abs().max(1.0), "{line}");
+        assert!(r[cdv] != 0.0 && r[cdp] != 0.0, "{line}");
+    }
     assert_eq!(series, read(&b, "series.csv"), "series.csv differs");
     same_frames(&a, &b);
 }
