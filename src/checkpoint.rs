@@ -45,9 +45,10 @@ pub struct RunState {
     /// kind 2).
     #[serde(default)]
     pub open_mass: [f64; 2],
-    /// Σ m T of the same (heat on).
+    /// Σ m T of the same (heat on); None from a checkpoint written before they were counted
+    /// (the advected heat of that run is then unknown, and stays so).
     #[serde(default)]
-    pub open_mt: [f64; 2],
+    pub open_mt: Option<[f64; 2]>,
     /// Cylinder in a stream: Σ of the local wall heat flux per angular bin over the output times
     /// of the statistics window, and their number (for nu_local.csv).
     #[serde(default)]
@@ -173,7 +174,7 @@ mod tests {
         for v in [f64::INFINITY, f64::NEG_INFINITY, 0.1 + 0.2, 0.20369440414365433] {
             let mut st = state(v);
             st.open_mass = [0.20369440414365433, 0.3055202308415218];
-            st.open_mt = [61.10832124309, 91.6560692524];
+            st.open_mt = Some([61.10832124309, 91.6560692524]);
             write(dir.path(), &st, &Particles::new(false)).unwrap();
             let (back, _) = read(dir.path()).unwrap();
             assert_eq!(back.max_energy_rise, v);

@@ -150,7 +150,8 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         integ.wall_corrections = st.wall_corrections;
         if let Some(ob) = &mut scene.open {
             [ob.mass_in, ob.mass_out] = st.open_mass;
-            [ob.mt_in, ob.mt_out] = st.open_mt;
+            // a checkpoint from before the heat through the buffers was counted: unknown
+            [ob.mt_in, ob.mt_out] = st.open_mt.unwrap_or([f64::NAN; 2]);
         }
         let out = RunOutput::reopen(&opts.out, st.frames.clone(), st.series_rows).map_err(|e| format!("cannot resume from {}: {e}", opts.out.display()))?;
         (st, out)
@@ -189,7 +190,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
             n: 0,
             with_temperature: heat_cols,
             open_mass: [0.0; 2],
-            open_mt: [0.0; 2],
+            open_mt: Some([0.0; 2]),
             flux_sum: Vec::new(),
             flux_rows: 0,
             initialised_from: origin,
@@ -247,7 +248,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
                 st.n = scene.fluid.len();
                 if let Some(ob) = &scene.open {
                     st.open_mass = [ob.mass_in, ob.mass_out];
-                    st.open_mt = [ob.mt_in, ob.mt_out];
+                    st.open_mt = (ob.mt_in.is_finite() && ob.mt_out.is_finite()).then_some([ob.mt_in, ob.mt_out]);
                 }
                 checkpoint::write(&opts.out, &st, &scene.fluid).map_err(|e| format!("cannot write the checkpoint in {}: {e}", opts.out.display()))?;
             }
@@ -426,7 +427,9 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
             m["heat_advected_out"] = json!(hout);
         }
         let scale = supplied.abs().max(hin.abs()).max(hout.abs()).max(f64::MIN_POSITIVE);
-        m["heat_balance_error_relative"] = json!((h1.content - h0 - supplied - hin + hout) / scale);
+        let err = (h1.content - h0 - supplied - hin + hout) / scale;
+        // null when the advected heat is unknown (a run resumed from an older checkpoint)
+        m["heat_balance_error_relative"] = if err.is_finite() { json!(err) } else { serde_json::Value::Null };
         m["temperature_bounds"] = json!([t_bounds.0, t_bounds.1]);
         m["max_temperature_bound_violation"] = json!(st.t_violation);
     }

@@ -82,3 +82,37 @@ fn resumed_run_with_open_boundaries_matches() {
     assert_eq!(series, read(&b, "series.csv"), "series.csv differs");
     same_frames(&a, &b);
 }
+
+/// A heated stream: the heat carried through the buffers is in the checkpoint, so the resumed
+/// run's heat balance is the uninterrupted run's; from a checkpoint written before those
+/// counters existed it is unknown, and reported as null rather than as a wrong number.
+#[test]
+fn resumed_heat_through_the_buffers() {
+    let mut full = common::shipped("uniform_stream");
+    full.physics.heat = true;
+    full.material.cp = Some(1.0);
+    full.material.conductivity = Some(0.01);
+    full.fluid[0].temperature = Some(310.0);
+    full.open_boundary[0].temperature = Some(300.0);
+    full.output.t_end = 0.6;
+    full.output.frame_every = 3;
+    full.validate().unwrap();
+    let (_tmp, a, b, rep) = whole_and_resumed(&full, 0.3);
+    assert_eq!(read(&a, "series.csv"), read(&b, "series.csv"), "series.csv differs");
+    let sa: serde_json::Value = serde_json::from_str(&read(&a, "summary.json")).unwrap();
+    assert_eq!(sa["metrics"], rep.summary["metrics"]);
+    assert!(sa["metrics"]["heat_advected_in"].as_f64().unwrap() < 0.0);
+    assert!(sa["metrics"]["heat_balance_error_relative"].as_f64().unwrap().abs() < 1e-2);
+    // the same stop, its checkpoint stripped of the counters as an older version wrote it
+    let c = _tmp.path().join("c");
+    let mut first = full.clone();
+    first.output.t_end = 0.3;
+    run(&first, &opts(&c)).unwrap();
+    let mut j: serde_json::Value = serde_json::from_str(&read(&c, "checkpoint.json")).unwrap();
+    assert!(j.as_object_mut().unwrap().remove("open_mt").is_some());
+    std::fs::write(c.join("checkpoint.json"), serde_json::to_string(&j).unwrap()).unwrap();
+    let rc = resume(&full, &opts(&c), &mut |_, _| {}).unwrap();
+    let m = &rc.summary["metrics"];
+    assert!(m["heat_advected_in"].is_null() && m["heat_balance_error_relative"].is_null(), "{m}");
+    assert_eq!(m["heat_content_change"], sa["metrics"]["heat_content_change"]);
+}
