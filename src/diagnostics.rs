@@ -217,7 +217,6 @@ pub const HYSTERESIS: f64 = 0.3;
 /// repeat: with three or more, the spread of the periods (`period_spread`, standard deviation
 /// over mean) must not exceed `MAX_PERIOD_SPREAD`; an irregular lift (noise, a wake that only
 /// meanders) is treated as a steady wake.
-
 pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(&'static str, Option<f64>)> {
     let mut lines = series.lines();
     let head: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
@@ -284,7 +283,8 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
         let w = 2.0 * std::f64::consts::PI * periods as f64 / (t1 - t0);
         let m = mean(il, a, b);
         let (mut re, mut im) = (0.0, 0.0);
-        for i in a..b {
+        // the crossings lie in the row intervals (a − 1, a) and (b − 1, b): a ≥ 1
+        for i in a - 1..b {
             let (ta, tb) = (t[i].max(t0), t[i + 1].min(t1));
             if tb <= ta {
                 continue;
