@@ -421,11 +421,12 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         m["heat_content_change"] = json!(h1.content - h0);
         m["heat_supplied"] = json!(supplied);
         // open boundaries: the heat carried in and out through the buffers closes the balance
-        let (hin, hout) = advected_heat(&scene, t_ref).unwrap_or((0.0, 0.0));
-        if scene.open.is_some() {
+        let advected = advected_heat(&scene, t_ref);
+        if let Some((hin, hout)) = advected {
             m["heat_advected_in"] = json!(hin);
             m["heat_advected_out"] = json!(hout);
         }
+        let (hin, hout) = advected.unwrap_or((0.0, 0.0));
         let scale = supplied.abs().max(hin.abs()).max(hout.abs()).max(f64::MIN_POSITIVE);
         let err = (h1.content - h0 - supplied - hin + hout) / scale;
         // null when the advected heat is unknown (a run resumed from an older checkpoint)

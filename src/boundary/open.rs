@@ -141,6 +141,19 @@ impl OpenBoundaries {
     }
 
     #[inline]
+    /// Counts mass m (and m T) crossing an interface of a buffer of `kind`, into the domain or
+    /// out of it: `mass_in` is the net mass in through the inflows, `mass_out` the net mass out
+    /// through the outflows.
+    fn count(&mut self, kind: OpenKind, into_domain: bool, m: f64, mt: f64) {
+        let (mass, heat) = match kind {
+            OpenKind::Inflow => (&mut self.mass_in, &mut self.mt_in),
+            OpenKind::Outflow => (&mut self.mass_out, &mut self.mt_out),
+        };
+        let s = if into_domain == (kind == OpenKind::Inflow) { 1.0 } else { -1.0 };
+        *mass += s * m;
+        *heat += s * mt;
+    }
+
     fn buffer_at(&self, x: f64) -> Option<usize> {
         self.by_half[if x < self.mid { 0 } else { 1 }]
     }
@@ -263,18 +276,13 @@ impl OpenBoundaries {
             if f.kind[i] == Kind::Fluid as u8 {
                 if d >= 0.0 {
                     match b.kind {
-                        OpenKind::Outflow => {
-                            f.kind[i] = Kind::Buffer as u8;
-                            self.mass_out += m;
-                            self.mt_out += mt;
-                        }
+                        OpenKind::Outflow => f.kind[i] = Kind::Buffer as u8,
                         OpenKind::Inflow => {
                             self.remove[i] = true;
                             removed = true;
-                            self.mass_in -= m;
-                            self.mt_in -= mt;
                         }
                     }
+                    self.count(b.kind, false, m, mt);
                 }
             } else if b.kind == OpenKind::Inflow && d >= 0.0 {
                 // inflow particles advance along x only: a transverse inflow velocity (a pulse)
@@ -282,16 +290,7 @@ impl OpenBoundaries {
                 f.y[i] = ((f.y[i] / self.dx - 0.5).round() + 0.5) * self.dx;
             } else if d < 0.0 {
                 f.kind[i] = Kind::Fluid as u8;
-                match b.kind {
-                    OpenKind::Inflow => {
-                        self.mass_in += m;
-                        self.mt_in += mt;
-                    }
-                    OpenKind::Outflow => {
-                        self.mass_out -= m;
-                        self.mt_out -= mt;
-                    }
-                }
+                self.count(b.kind, true, m, mt);
             }
         }
         if removed {
