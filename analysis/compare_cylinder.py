@@ -144,11 +144,12 @@ def sph_metrics(run_dir, t_min=None):
         if "nu_mean" not in metrics and "nu_mean" in series:
             metrics["nu_mean"] = common.time_average(t, series["nu_mean"], t0)
             computed.append("nu_mean")
+    # the statistics window: the run's own (summary.json), unless t_min is given
+    t_stats = metrics.get("statistics_from")
+    if t_min is not None or not common.finite(t_stats):
+        t_stats = t0 if series is not None else None
     if not common.finite(metrics.get("recirculation_length")) and "dx" in summary:
         try:
-            t_stats = metrics.get("statistics_from")
-            if t_min is not None or not common.finite(t_stats):
-                t_stats = t0 if series is not None else None
             lr = sph_recirculation_length(run_dir, float(summary["dx"]), t_stats)
         except (OSError, ValueError, KeyError, ImportError):
             lr = None
@@ -162,8 +163,7 @@ def sph_metrics(run_dir, t_min=None):
         nu_local = common.read_nu_local(run_dir, fold=True)
     balance = None
     if series is not None and "mass_in" in series:
-        t_stats = metrics.get("statistics_from")
-        balance = open_balance(series, t_stats if common.finite(t_stats) and t_min is None else t0)
+        balance = open_balance(series, t_stats)
     label = os.path.basename(os.path.normpath(run_dir))
     if "dx" in summary:
         label += f" (dx={summary['dx']:g})"
@@ -224,8 +224,13 @@ def _pct(v):
     return f"{100.0 * float(v):+.1f}%"
 
 
-def _abs_pct(v):
-    return f"{100.0 * float(v):.2f}%" if common.finite(v) else "–"
+def _abs_pct(v, digits=2):
+    return f"{100.0 * float(v):.{digits}f}%" if common.finite(v) else "–"
+
+
+def _table_head(lines, title, columns):
+    """A section title and the head of its markdown table."""
+    lines += ["## " + title, "", "| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
 
 
 def literature_error(value, lit):
@@ -317,10 +322,8 @@ def markdown(result, sph, refs):
                             _fmt(m["recirculation_length_std"])))
     if any("recirculation_length_frames" in x["metrics"] for x in sph):
         lines.append("")
-    lines.append("## Relative errors of the SPH runs")
-    lines.append("")
-    lines.append("| quantity | SPH run | value | vs OpenFOAM | vs literature |")
-    lines.append("|---|---|---|---|---|")
+    _table_head(lines, "Relative errors of the SPH runs",
+                ["quantity", "SPH run", "value", "vs OpenFOAM", "vs literature"])
     for q, e in result["quantities"].items():
         for s in sph:
             d = e["sph"][s["label"]]
@@ -328,21 +331,17 @@ def markdown(result, sph, refs):
                          f"{_pct(d['rel_error_vs_openfoam'])} | {_pct(d['rel_error_vs_literature'])} |")
     lines.append("")
     if result["nu_local"]:
-        lines.append("## Local Nusselt number Nu(θ), folded onto 0–180°")
-        lines.append("")
-        lines.append("| SPH run | rms difference | relative rms | max difference | mean bias |")
-        lines.append("|---|---|---|---|---|")
+        _table_head(lines, "Local Nusselt number Nu(θ), folded onto 0–180°",
+                ["SPH run", "rms difference", "relative rms", "max difference", "mean bias"])
         for label, d in result["nu_local"].items():
-            rel = f"{100 * d['rel_rms']:.1f}%" if common.finite(d["rel_rms"]) else "–"
+            rel = _abs_pct(d["rel_rms"], 1)
             lines.append(f"| {label} | {_fmt(d['rms'])} | {rel} | "
                          f"{_fmt(d['max'])} | {_fmt(d['mean'])} |")
         lines.append("")
     costs = [(s["label"], s["summary"]) for s in sph if s["summary"]]
     if costs:
-        lines.append("## Cost of the SPH runs (summary.json)")
-        lines.append("")
-        lines.append("| SPH run | D/Δx | fluid particles | from | steps | t_end | wall time (s) | threads | particle-steps/s |")
-        lines.append("|---|---|---|---|---|---|---|---|---|")
+        _table_head(lines, "Cost of the SPH runs (summary.json)",
+                ["SPH run", "D/Δx", "fluid particles", "from", "steps", "t_end", "wall time (s)", "threads", "particle-steps/s"])
         for label, sm in costs:
             dx = sm.get("dx")
             res = f"{1.0 / dx:.0f}" if common.finite(dx) and dx > 0 else "–"
@@ -357,10 +356,8 @@ def markdown(result, sph, refs):
         lines.append("")
     bal = [(x["label"], x["balance"]) for x in sph if x.get("balance")]
     if bal:
-        lines.append("## Open boundaries over the statistics window")
-        lines.append("")
-        lines.append("| SPH run | from t | mass in | mass out | out/in − 1 | fluid count, largest deviation from its mean | max \\|ρ/ρ0 − 1\\| (run) |")
-        lines.append("|---|---|---|---|---|---|---|")
+        _table_head(lines, "Open boundaries over the statistics window",
+                ["SPH run", "from t", "mass in", "mass out", "out/in − 1", "fluid count, largest deviation from its mean", "max \\|ρ/ρ0 − 1\\| (run)"])
         for label, b in bal:
             rel = b["mass_out"] / b["mass_in"] - 1.0 if b["mass_in"] else math.nan
             lines.append(f"| {label} | {_fmt(b['t0'])} | {b['mass_in']:.3f} | {b['mass_out']:.3f} | {_pct(rel)} | "
