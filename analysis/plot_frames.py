@@ -30,7 +30,9 @@ Written into --out-dir (default DIR/figures), each path printed on stdout:
 With --field the single pictures and the panels show that field only (no extra pressure
 pictures). Obstacles (`[[body]]`: circle, square; ring = solid outside the circle) are grey
 patches, the tank its outline (solid where there is a wall). The marker diameter is set from
-the drawn axes so that particles of spacing numerics.dx tile the picture.
+the drawn axes so that particles of spacing numerics.dx tile the picture. A case with an inflow
+of speed U (a body of diameter D in a stream) is drawn in the stream's scales: Cp, |u|/U,
+x/D, y/D and t U/D.
 """
 from __future__ import annotations
 
@@ -38,7 +40,7 @@ import argparse
 import math
 import os
 import sys
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, NamedTuple, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -57,23 +59,55 @@ MARKER_SCALE = 1.4
 BODY_COLOUR = "0.55"
 FIELDS = ("temperature", "pressure", "speed")
 UNITS = {"temperature": "T (K)", "pressure": "p (kPa)", "speed": "|u| (m/s)"}
-CP_LABEL = "Cp = (p − p0) / (½ ρ0 U²)"
+STREAM_UNITS = {"pressure": "Cp = (p − p0) / (½ ρ0 U²)", "speed": "|u| / U"}
 
 
-def stream_scale(case: dict) -> Optional[Tuple[float, float]]:
-    """(p0, ½ ρ0 U²) of a body in a stream (a case with an inflow of speed U > 0), whose
-    pressure is drawn as the coefficient Cp = (p − p0)/(½ ρ0 U²); None otherwise (kPa)."""
+class Stream(NamedTuple):
+    """The scales of a body in a stream: background pressure p0, dynamic pressure q = ½ρ0U²,
+    the inflow speed U and the first body's diameter D (None without a body)."""
+    p0: float
+    q: float
+    u: float
+    d: Optional[float]
+
+
+def stream(case: dict) -> Optional[Stream]:
+    """The stream scales of a case with an inflow of speed U > 0; None otherwise. Such a case
+    is drawn in them: pressure as Cp = (p − p0)/(½ρ0U²), speed as |u|/U, lengths as x/D and
+    time as t U/D (the cylinder cases are non-dimensional; the labels hold for any D and U)."""
     for ob in case.get("open_boundary", []) or []:
         if ob.get("kind") == "inflow":
             u = math.hypot(*[float(v) for v in ob.get("velocity", (0.0, 0.0))])
             rho0 = float(case.get("material", {}).get("rho0", 0.0))
             if u > 0 and rho0 > 0:
-                return float(case.get("numerics", {}).get("p0", 0.0)), 0.5 * rho0 * u * u
+                bodies = [b for b in case.get("body", []) or [] if b.get("diameter")]
+                d = float(bodies[0]["diameter"]) if bodies else None
+                return Stream(float(case.get("numerics", {}).get("p0", 0.0)), 0.5 * rho0 * u * u, u, d)
     return None
 
 
 def unit_label(case: dict, field: str) -> str:
-    return CP_LABEL if field == "pressure" and stream_scale(case) else UNITS[field]
+    if stream(case) is not None and field in STREAM_UNITS:
+        return STREAM_UNITS[field]
+    return UNITS[field]
+
+
+def axis_labels(case: dict) -> Tuple[str, str]:
+    """The axis labels: x (m), y (m); x/D, y/D for a body in a stream (see `_label_axes`)."""
+    st = stream(case)
+    if st is None:
+        return "x (m)", "y (m)"
+    return ("x/D", "y/D") if st.d else ("x", "y")
+
+
+def time_label(case: dict, t: float) -> str:
+    """A frame's time without t*: "t = … s", or "t U/D = …" for a body in a stream."""
+    st = stream(case)
+    if st is None:
+        return "t = %.4g s" % t
+    if st.d:
+        return "t U/D = %.4g" % (t * st.u / st.d)
+    return "t = %.4g" % t
 
 
 # --------------------------------------------------------------------------------------------
@@ -237,17 +271,18 @@ def drawn(frame: dict) -> np.ndarray:
 
 
 def field_values(frame: dict, field: str, case: Optional[dict] = None) -> np.ndarray:
-    """The drawn particles' values: T (K), |u|, p in kPa, or Cp for a body in a stream."""
+    """The drawn particles' values: T (K), |u|, p in kPa; Cp and |u|/U for a body in a stream."""
     fl = drawn(frame)
     if field == "temperature":
         return frame["temperature"][fl]
     if field == "pressure":
-        sc = stream_scale(case or {})
-        if sc is not None:
-            return (frame["pressure"][fl] - sc[0]) / sc[1]
+        st = stream(case or {})
+        if st is not None:
+            return (frame["pressure"][fl] - st.p0) / st.q
         return frame["pressure"][fl] / 1000.0
     if field == "speed":
-        return frame["speed"][fl]
+        st = stream(case or {})
+        return frame["speed"][fl] / (st.u if st is not None else 1.0)
     raise ValueError(f"unknown field {field!r}")
 
 
@@ -316,8 +351,20 @@ def _draw_particles(ax, case, frame, field, vmin, vmax, cmap, dx, width, height,
     return sc
 
 
-def _t_label(ts: float, has_t_star: bool) -> str:
-    return ("t* = %.2f" % ts) if has_t_star else ("t = %.4g s" % ts)
+def _t_label(ts: float, has_t_star: bool, case: dict) -> str:
+    return ("t* = %.2f" % ts) if has_t_star else time_label(case, ts)
+
+
+def _label_axes(ax, case: dict, x: bool = True, y: bool = True) -> None:
+    """Axis labels of the case's scales; for a body in a stream the ticks read x/D, y/D."""
+    xl, yl = axis_labels(case)
+    st = stream(case)
+    for on, axis, label in ((x, ax.xaxis, xl), (y, ax.yaxis, yl)):
+        if st is not None and st.d and st.d != 1.0:
+            from matplotlib.ticker import FuncFormatter
+            axis.set_major_formatter(FuncFormatter(lambda v, _, d=st.d: "%g" % (v / d)))
+        if on:
+            axis.set_label_text(label)
 
 
 def plot_frame(frame: dict, case: dict, path: str, field: str = "temperature",
@@ -336,13 +383,12 @@ def plot_frame(frame: dict, case: dict, path: str, field: str = "temperature",
                          cmap or default_cmap(field, symmetric), dx, width, height, window)
     cb = fig.colorbar(sc, ax=ax, shrink=0.9, pad=0.02)
     cb.set_label(unit_label(case, field))
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
+    _label_axes(ax, case)
     name = case.get("case", {}).get("name", "")
     if title is None:
         title = "%s, %s" % (name, field) if name else field
         if t_star is not None:
-            title += ", " + _t_label(t_star, has_t_star)
+            title += ", " + _t_label(t_star, has_t_star, case)
     ax.set_title(title)
     sc.set_sizes([marker_size(ax, dx)])
     fig.savefig(path, dpi=dpi)
@@ -373,11 +419,8 @@ def plot_panels(frames: Sequence[dict], t_stars: Sequence[float], case: dict, pa
             continue
         scs.append(_draw_particles(ax, case, frames[k], field, vmin, vmax, cm, dx, width,
                                    height))
-        ax.set_title(_t_label(t_stars[k], has_t_star), fontsize=10)
-        if k % ncols == 0:
-            ax.set_ylabel("y (m)")
-        if k // ncols == nrows - 1 or k + ncols >= n:
-            ax.set_xlabel("x (m)")
+        ax.set_title(_t_label(t_stars[k], has_t_star, case), fontsize=10)
+        _label_axes(ax, case, x=k // ncols == nrows - 1 or k + ncols >= n, y=k % ncols == 0)
     cb = fig.colorbar(scs[0], ax=axes.ravel().tolist(), shrink=0.8, pad=0.02)
     cb.set_label(unit_label(case, field))
     name = case.get("case", {}).get("name", "")

@@ -250,12 +250,28 @@ def test_pressure_of_a_body_in_a_stream_is_drawn_as_cp(run):
     case["material"] = dict(case.get("material", {}), rho0=1000.0)
     case["numerics"] = dict(case.get("numerics", {}), p0=1000.0)
     # p from -2 to 6 kPa: Cp = (p - 1000)/(0.5 * 1000 * 4)
-    assert pf.stream_scale(case) == pytest.approx((1000.0, 2000.0))
+    assert pf.stream(case)[:3] == pytest.approx((1000.0, 2000.0, 2.0))
     assert pf.colour_range(case, [fr], "pressure") == pytest.approx((-1.5, 2.5))
     assert pf.unit_label(case, "pressure").startswith("Cp")
-    assert pf.unit_label(case, "speed") == pf.UNITS["speed"]
+    # speed 0..5 drawn as |u|/U = 0..2.5
+    assert pf.colour_range(case, [fr], "speed") == pytest.approx((0.0, 2.5))
+    assert pf.unit_label(case, "speed") == "|u| / U"
+    # no body: lengths and time in the case's units, without "m" and "s"
+    case["body"] = []
+    assert pf.stream(case).d is None
+    assert pf.axis_labels(case) == ("x", "y") and pf.time_label(case, 3.0) == "t = 3"
+    case["body"] = [{"shape": "circle", "center": [1.0, 1.0], "diameter": 0.5}]
+    assert pf.axis_labels(case) == ("x/D", "y/D")
+    assert pf.time_label(case, 3.0) == "t U/D = 12"     # 3 * 2 / 0.5
+    plt = pf._mpl()
+    fig, ax = plt.subplots()
+    ax.set_xlim(0.0, 2.0)
+    pf._label_axes(ax, case)
+    assert ax.xaxis.get_major_formatter()(1.5, 0) == "3"  # x = 1.5 is x/D = 3
+    plt.close(fig)
     case["open_boundary"] = [{"kind": "outflow", "side": "right"}]
-    assert pf.stream_scale(case) is None
+    assert pf.stream(case) is None
+    assert pf.axis_labels(case) == ("x (m)", "y (m)") and pf.time_label(case, 3.0) == "t = 3 s"
 
 
 def test_marker_size_tiles_the_axes():
