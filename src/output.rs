@@ -176,12 +176,44 @@ impl RunOutput {
             writeln!(w, "{}", self.columns.join(","))?;
             self.series = Some(w);
         }
+        if row.len() != self.columns.len() || row.iter().zip(&self.columns).any(|((k, _), c)| k != c) {
+            self.migrate_series(row)?;
+        }
         let w = self.series.as_mut().unwrap();
-        debug_assert_eq!(row.len(), self.columns.len());
         let line: Vec<String> = row.iter().map(|(_, v)| format!("{}", Num(*v))).collect();
         writeln!(w, "{}", line.join(","))?;
         self.rows += 1;
         w.flush()
+    }
+
+    /// Rewrites `series.csv` to the columns of `row` when a resumed run writes other columns
+    /// than the file has (a checkpoint of an earlier version, which wrote fewer): the rows
+    /// already written keep their values by column name, and a column they lack reads `nan`.
+    /// A column of the file that this version no longer writes is an error (it would be lost).
+    fn migrate_series(&mut self, row: &[(&str, f64)]) -> io::Result<()> {
+        let names: Vec<String> = row.iter().map(|(k, _)| k.to_string()).collect();
+        let lost: Vec<&str> = self.columns.iter().filter(|c| !names.contains(c)).map(String::as_str).collect();
+        if !lost.is_empty() {
+            return Err(io::Error::new(io::ErrorKind::InvalidData, format!("series.csv has the columns {lost:?}, which this version does not write; resume with the version that wrote it")));
+        }
+        if let Some(mut w) = self.series.take() {
+            w.flush()?;
+        }
+        let path = self.dir.join("series.csv");
+        let text = fs::read_to_string(&path)?;
+        let map: Vec<Option<usize>> = names.iter().map(|n| self.columns.iter().position(|c| c == n)).collect();
+        let mut w = BufWriter::new(fs::File::create(&path)?);
+        writeln!(w, "{}", names.join(","))?;
+        for l in text.lines().skip(1) {
+            let old: Vec<&str> = l.split(',').collect();
+            let line: Vec<&str> = map.iter().map(|k| k.and_then(|k| old.get(k).copied()).unwrap_or("nan")).collect();
+            writeln!(w, "{}", line.join(","))?;
+        }
+        eprintln!("series.csv: the rows before the checkpoint gain the columns this version adds ({}), as nan",
+            names.iter().filter(|n| !self.columns.contains(n)).map(String::as_str).collect::<Vec<_>>().join(", "));
+        self.columns = names;
+        self.series = Some(w);
+        Ok(())
     }
 
     /// Writes a small CSV table `name` (header `columns`, numbers as in `series.csv`).

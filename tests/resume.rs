@@ -86,17 +86,24 @@ fn resumed_run_with_open_boundaries_matches() {
 /// A heated stream: the heat carried through the buffers is in the checkpoint, so the resumed
 /// run's heat balance is the uninterrupted run's; from a checkpoint written before those
 /// counters existed it is unknown, and reported as null rather than as a wrong number.
+/// The uniform stream with heat on: fluid at `t_fluid` replaced by inflow at 300, to t = 0.6
+/// with a frame (and checkpoint) every third row.
+fn heated_stream(t_fluid: f64) -> Case {
+    let mut c = common::shipped("uniform_stream");
+    c.physics.heat = true;
+    c.material.cp = Some(1.0);
+    c.material.conductivity = Some(0.01);
+    c.fluid[0].temperature = Some(t_fluid);
+    c.open_boundary[0].temperature = Some(300.0);
+    c.output.t_end = 0.6;
+    c.output.frame_every = 3;
+    c.validate().unwrap();
+    c
+}
+
 #[test]
 fn resumed_heat_through_the_buffers() {
-    let mut full = common::shipped("uniform_stream");
-    full.physics.heat = true;
-    full.material.cp = Some(1.0);
-    full.material.conductivity = Some(0.01);
-    full.fluid[0].temperature = Some(310.0);
-    full.open_boundary[0].temperature = Some(300.0);
-    full.output.t_end = 0.6;
-    full.output.frame_every = 3;
-    full.validate().unwrap();
+    let full = heated_stream(310.0);
     let (_tmp, a, b, rep) = whole_and_resumed(&full, 0.3);
     assert_eq!(read(&a, "series.csv"), read(&b, "series.csv"), "series.csv differs");
     let sa: serde_json::Value = serde_json::from_str(&read(&a, "summary.json")).unwrap();
@@ -115,4 +122,54 @@ fn resumed_heat_through_the_buffers() {
     let m = &rc.summary["metrics"];
     assert!(m["heat_advected_in"].is_null() && m["heat_balance_error_relative"].is_null(), "{m}");
     assert_eq!(m["heat_content_change"], sa["metrics"]["heat_content_change"]);
+}
+
+/// A `series.csv` written by an earlier version, with fewer columns: the resumed run rewrites
+/// it to its own columns, the rows before the checkpoint reading `nan` in the new ones, and
+/// its later rows equal the uninterrupted run's. A column the version no longer writes is an
+/// error that names it.
+#[test]
+fn resumed_series_of_an_earlier_version_gains_the_new_columns() {
+    let full = heated_stream(300.0);
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b, c) = (tmp.path().join("a"), tmp.path().join("b"), tmp.path().join("c"));
+    run(&full, &opts(&a)).unwrap();
+    let mut first = full.clone();
+    first.output.t_end = 0.3;
+    run(&first, &opts(&b)).unwrap();
+    run(&first, &opts(&c)).unwrap();
+    // b: drop the columns heat_in and heat_out, as a version before them wrote the file
+    let text = read(&b, "series.csv");
+    let head: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let keep: Vec<usize> = (0..head.len()).filter(|&k| head[k] != "heat_in" && head[k] != "heat_out").collect();
+    assert_eq!(keep.len(), head.len() - 2);
+    let old: String = text.lines().map(|l| {
+        let v: Vec<&str> = l.split(',').collect();
+        keep.iter().map(|&k| v[k]).collect::<Vec<_>>().join(",") + "\n"
+    }).collect();
+    std::fs::write(b.join("series.csv"), old).unwrap();
+    let ck: serde_json::Value = serde_json::from_str(&read(&b, "checkpoint.json")).unwrap();
+    let rows_before = ck["series_rows"].as_u64().unwrap() as usize;
+    assert!(rows_before > 1);
+    resume(&full, &opts(&b), &mut |_, _| {}).unwrap();
+    let (sa, sb) = (read(&a, "series.csv"), read(&b, "series.csv"));
+    assert_eq!(sa.lines().next(), sb.lines().next(), "header");
+    let ih = head.iter().position(|h| *h == "heat_in").unwrap();
+    for (k, (la, lb)) in sa.lines().zip(sb.lines()).enumerate().skip(1) {
+        let (va, vb): (Vec<&str>, Vec<&str>) = (la.split(',').collect(), lb.split(',').collect());
+        if k <= rows_before {
+            assert_eq!(vb[ih], "nan", "row {k}");
+            let same = |v: &Vec<&str>| v.iter().enumerate().filter(|(j, _)| keep.contains(j)).map(|(_, s)| s.to_string()).collect::<Vec<_>>();
+            assert_eq!(same(&va), same(&vb), "row {k}");
+        } else {
+            assert_eq!(la, lb, "row {k}");
+        }
+    }
+    assert_eq!(sa.lines().count(), sb.lines().count());
+    // c: a column this version does not write
+    let text = read(&c, "series.csv");
+    let extra: String = text.lines().enumerate().map(|(k, l)| format!("{l},{}\n", if k == 0 { "gone" } else { "1" })).collect();
+    std::fs::write(c.join("series.csv"), extra).unwrap();
+    let e = resume(&full, &opts(&c), &mut |_, _| {}).unwrap_err();
+    assert!(e.contains("gone"), "{e}");
 }
