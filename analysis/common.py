@@ -179,12 +179,44 @@ def time_average(t, y, t0: Optional[float] = None, t1: Optional[float] = None) -
     return float(np.sum(0.5 * (yy[1:] + yy[:-1]) * np.diff(tt)) / (t1 - t0))
 
 
-def up_crossings(t, y, level: float = 0.0) -> np.ndarray:
-    """Times where y crosses `level` upwards (linear interpolation between samples)."""
+# The rule of thermosph's wake statistics (src/diagnostics.rs, `wake_statistics`): an up-crossing
+# counts once the signal has been below -HYSTERESIS and rises above +HYSTERESIS times its largest
+# excursion from the level, and crossings count as periods only if the periods repeat (standard
+# deviation over mean at most MAX_PERIOD_SPREAD, with three or more crossings).
+HYSTERESIS = 0.3
+MAX_PERIOD_SPREAD = 0.1
+
+
+def up_crossings(t, y, level: float = 0.0, hysteresis: float = 0.0) -> np.ndarray:
+    """Times where y crosses `level` upwards (linear interpolation between samples). With
+    hysteresis > 0, a crossing counts only when y, having been below level - eps, rises above
+    level + eps (eps = hysteresis * max |y - level|; the last crossing before that rise)."""
     t = np.asarray(t, dtype=float)
     a = np.asarray(y, dtype=float) - level
     i = np.nonzero((a[:-1] < 0.0) & (a[1:] >= 0.0))[0]
-    return t[i] + (t[i + 1] - t[i]) * (-a[i]) / (a[i + 1] - a[i])
+    ups = t[i] + (t[i + 1] - t[i]) * (-a[i]) / (a[i + 1] - a[i])
+    if hysteresis <= 0.0 or not len(a):
+        return ups
+    eps = hysteresis * float(np.abs(a).max())
+    out, armed, cross = [], False, None
+    for k in range(1, len(a)):
+        if a[k] < -eps:
+            armed = True
+        if a[k - 1] < 0.0 <= a[k]:
+            cross = ups[np.searchsorted(i, k - 1)]
+        if armed and a[k] > eps:
+            if cross is not None:
+                out.append(cross)
+                cross = None
+            armed = False
+    return np.array(out)
+
+
+def period_spread(ups) -> float:
+    """Standard deviation over mean of the periods between successive crossings (NaN for
+    fewer than three crossings)."""
+    p = np.diff(np.asarray(ups, dtype=float))
+    return float(p.std() / p.mean()) if len(p) >= 2 else math.nan
 
 
 def shedding_periods(t, cl, t_min: Optional[float] = None, detrend: bool = True):
@@ -209,11 +241,14 @@ def shedding_periods(t, cl, t_min: Optional[float] = None, detrend: bool = True)
 
 
 def strouhal(t, cl, d: float = 1.0, u: float = 1.0, t_min: Optional[float] = None,
-             method: str = "crossings") -> float:
+             method: str = "crossings", hysteresis: float = 0.0,
+             max_spread: float = math.inf) -> float:
     """Strouhal number f D / U of a lift signal.
 
     method="crossings": the number of whole periods between the first and the last upward
-    crossing of the signal's mean after t_min, over that time (needs >= 1 whole period).
+    crossing of the signal's mean after t_min, over that time (needs >= 1 whole period);
+    `hysteresis` and `max_spread` as in thermosph's wake statistics (HYSTERESIS,
+    MAX_PERIOD_SPREAD: NaN when the periods do not repeat).
     method="fft": the peak of the Hann-windowed spectrum of the signal resampled uniformly,
     refined by a parabola through the three highest bins.
     Returns NaN when there is no oscillation to measure."""
@@ -225,8 +260,8 @@ def strouhal(t, cl, d: float = 1.0, u: float = 1.0, t_min: Optional[float] = Non
     if len(t) < 4:
         return math.nan
     if method == "crossings":
-        ups = up_crossings(t, cl, float(np.mean(cl)))
-        if len(ups) < 2:
+        ups = up_crossings(t, cl, float(np.mean(cl)), hysteresis)
+        if len(ups) < 2 or period_spread(ups) > max_spread:
             return math.nan
         f = (len(ups) - 1) / (ups[-1] - ups[0])
     elif method == "fft":

@@ -139,7 +139,9 @@ def sph_metrics(run_dir, t_min=None):
             metrics["cl_amplitude"] = common.amplitude(t, series["cl"], t0)
             computed.append("cl_amplitude")
         if "strouhal" not in metrics and "cl" in series:
-            metrics["strouhal"] = common.strouhal(t, series["cl"], t_min=t0)
+            metrics["strouhal"] = common.strouhal(t, series["cl"], t_min=t0,
+                                                  hysteresis=common.HYSTERESIS,
+                                                  max_spread=common.MAX_PERIOD_SPREAD)
             computed.append("strouhal")
         if "nu_mean" not in metrics and "nu_mean" in series:
             metrics["nu_mean"] = common.time_average(t, series["nu_mean"], t0)

@@ -24,6 +24,25 @@ def test_strouhal_ignores_the_startup_before_t_min():
     assert common.strouhal(t, cl, t_min=30.0) == pytest.approx(0.2, rel=1e-3)
 
 
+def test_strouhal_with_the_wake_rule_sees_through_noise_and_rejects_noise_alone():
+    # the rule of thermosph's wake statistics (tests in src/diagnostics.rs): a sine of St 0.17
+    # under uniform noise of +-20% of its amplitude, sampled every 0.1 as series.csv is
+    rng = np.random.default_rng(7)
+    t = np.arange(0.0, 60.0, 0.1)
+    noise = rng.uniform(-1.0, 1.0, len(t))
+    rule = dict(hysteresis=common.HYSTERESIS, max_spread=common.MAX_PERIOD_SPREAD)
+    cl = 0.35 * np.sin(2 * np.pi * 0.17 * t) + 0.07 * noise
+    # plain crossings of the mean count the noise's crossings as periods
+    assert common.strouhal(t, cl) > 1.2 * 0.17
+    assert common.strouhal(t, cl, **rule) == pytest.approx(0.17, rel=0.01)
+    ups = common.up_crossings(t, cl, float(cl.mean()), common.HYSTERESIS)
+    assert len(ups) == 10 and common.period_spread(ups) < 0.05
+    # the noise alone: crossings of irregular spacing, no period
+    assert math.isnan(common.strouhal(t, 0.2 * noise, **rule))
+    # hysteresis 0 is the plain count
+    assert np.allclose(common.up_crossings(t, cl, 0.1), common.up_crossings(t, cl, 0.1, 0.0))
+
+
 def test_strouhal_of_a_constant_is_nan():
     t = np.linspace(0, 10, 100)
     assert math.isnan(common.strouhal(t, np.ones_like(t)))
