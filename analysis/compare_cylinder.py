@@ -39,8 +39,9 @@ from extract import recirculation_length  # noqa: E402  (the reference's rule, o
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_REF = os.path.join(REPO, "openfoam_ref", "results", "heated_cylinder")
 MESHES = ("coarse", "medium", "fine")
-QUANTITIES = ("cd_mean", "cl_amplitude", "cl_fundamental", "strouhal", "nu_mean", "recirculation_length")
-LABELS = {"cd_mean": "mean Cd", "cl_amplitude": "Cl amplitude",
+QUANTITIES = ("cd_mean", "cd_pressure_mean", "cd_viscous_mean", "cl_amplitude", "cl_fundamental", "strouhal", "nu_mean", "recirculation_length")
+LABELS = {"cd_mean": "mean Cd", "cd_pressure_mean": "mean Cd, pressure part",
+          "cd_viscous_mean": "mean Cd, viscous part", "cl_amplitude": "Cl amplitude",
           "cl_fundamental": "Cl amplitude, fundamental", "strouhal": "St",
           "nu_mean": "mean Nu", "recirculation_length": "L/D"}
 
@@ -132,9 +133,11 @@ def sph_metrics(run_dir, t_min=None):
         series = common.read_series(run_dir)
         t = series["t"]
         t0 = t_min if t_min is not None else 0.5 * (t[0] + t[-1])
-        if "cd_mean" not in metrics and "cd" in series:
-            metrics["cd_mean"] = common.time_average(t, series["cd"], t0)
-            computed.append("cd_mean")
+        for key, col in (("cd_mean", "cd"), ("cd_pressure_mean", "cd_pressure"),
+                         ("cd_viscous_mean", "cd_viscous")):
+            if key not in metrics and col in series:
+                metrics[key] = common.time_average(t, series[col], t0)
+                computed.append(key)
         if "cl_amplitude" not in metrics and "cl" in series:
             metrics["cl_amplitude"] = common.amplitude(t, series["cl"], t0)
             computed.append("cl_amplitude")

@@ -31,6 +31,9 @@ m = json.load(open(res + "/metrics.json"))
 cd = m["cd_mean"]
 assert cd is not None and math.isfinite(cd) and cd > 0, f"cd_mean = {cd}"
 assert math.isfinite(m["nu_mean"]) and m["nu_mean"] > 0, f"nu_mean = {m['nu_mean']}"
+# the forces function object's pressure and viscous parts add up to forceCoeffs' Cd
+parts = m["cd_pressure_mean"] + m["cd_viscous_mean"]
+assert abs(parts - cd) <= 1e-6 * abs(cd), f"cd parts {parts} vs cd_mean {cd}"
 rows = list(csv.DictReader(open(res + "/series.csv")))
 assert len(rows) > 10 and list(rows[0])[:4] == ["t", "cd", "cl", "nu_mean"], "series.csv header"
 assert all(math.isfinite(float(r["cd"])) and float(r["cd"]) > 0 for r in rows[5:]), "cd(t)"

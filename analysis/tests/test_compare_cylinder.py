@@ -162,3 +162,26 @@ def test_open_balance_over_the_window():
     assert b["count_deviation"] == pytest.approx((mean - 1000.0) / mean)
     assert b["max_density_deviation"] == pytest.approx(0.003)
     assert compare_cylinder.open_balance(series, 11.0) is None
+
+
+def test_compare_shows_the_parts_of_cd(tmp_path):
+    # the reference's forces function object and the SPH run's summary both split Cd
+    ref_root = tmp_path / "ref"
+    fine = ref_root / "re100" / "fine"
+    synthetic.write_reference_cylinder(str(fine), cd=1.48, st=0.18, cl_amp=0.36, nu=5.3)
+    m = json.loads((fine / "metrics.json").read_text())
+    m.update(cd_pressure_mean=1.0, cd_viscous_mean=0.48)
+    (fine / "metrics.json").write_text(json.dumps(m))
+    sph = tmp_path / "sph"
+    synthetic.write_sph_cylinder_run(str(sph), cd=1.48, st=0.18, cl_amp=0.36, nu=5.3)
+    s = json.loads((sph / "summary.json").read_text())
+    s["metrics"].update(cd_pressure_mean=1.05, cd_viscous_mean=0.48 * 0.9)
+    (sph / "summary.json").write_text(json.dumps(s))
+    out = tmp_path / "out"
+    compare_cylinder.main([str(sph), "--ref", str(ref_root), "--out", str(out), "--no-plots"])
+    q = json.loads((out / "comparison.json").read_text())["quantities"]
+    e = lambda name: next(iter(q[name]["sph"].values()))["rel_error_vs_openfoam"]  # noqa: E731
+    assert e("cd_pressure_mean") == pytest.approx(0.05, abs=1e-12)
+    assert e("cd_viscous_mean") == pytest.approx(-0.10, abs=1e-12)
+    md = (out / "comparison.md").read_text()
+    assert "| mean Cd, pressure part |" in md and "| mean Cd, viscous part |" in md

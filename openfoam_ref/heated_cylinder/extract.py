@@ -5,6 +5,7 @@
 
 Reads (all under WORKDIR/postProcessing, restarts merged, later restarts win):
   forceCoeffs/<t0>/coefficient.dat    Cd, Cl every time step
+  forces/<t0>/force.dat               the force's pressure and viscous parts (when present)
   wallGradT/<t0>/surfaceFieldValue.dat area average of n.grad(T) on the cylinder
   wallSample/<t>/gradT_cylinder.raw    face centres and grad(T) on the cylinder
   centreline/<t>/wake_U.xy             u on the wake centre line (latest time)
@@ -16,7 +17,8 @@ Writes into RESULTSDIR:
                  time for the steady cases); theta = 0 at the front stagnation point, increasing
                  over the upper side (y > 0) to 180 at the rear, then the lower side to 360
   centreline_u.csv  x, ux at the final time (steady cases)
-  metrics.json   cd_mean, cl_amplitude, strouhal, nu_mean, recirculation_length, ... (see README)
+  metrics.json   cd_mean (cd_pressure_mean, cd_viscous_mean), cl_amplitude, strouhal, nu_mean,
+                 recirculation_length, ... (see README)
 
 Non-dimensional: D = 1, U = 1, rho = 1, rho c_p = 1, T_w - T_inf = 30.
 Statistics window (Re = 100): whole lift periods between upward zero crossings of Cl; starting
@@ -65,11 +67,14 @@ def read_fo_table(work, fo, fname):
         with open(path) as fh:
             for line in fh:
                 if line.startswith("#"):
-                    parts = [p.strip() for p in line[1:].split("\t") if p.strip()]
+                    # vector columns are written "(a_x a_y a_z)": one name per component
+                    parts = [n for p in line[1:].split("\t")
+                             for n in (p.strip()[1:-1].split() if p.strip().startswith("(")
+                                       else [p.strip()] if p.strip() else [])]
                     if parts and parts[0] == "Time":
                         header = parts
                     continue
-                vals = line.split()
+                vals = line.replace("(", " ").replace(")", " ").split()
                 if not vals:
                     continue
                 try:
@@ -254,6 +259,16 @@ def main(argv=None):
     fc = read_fo_table(work, "forceCoeffs", "coefficient.dat")
     wg = read_fo_table(work, "wallGradT", "surfaceFieldValue.dat")
     ts, cd, cl = fc["Time"], fc["Cd"], fc["Cl"]
+    # Cd's pressure and viscous parts, 2 F_x/(rho U^2 D) (span 1); runs before the forces
+    # function object have none
+    split, ft = {}, []
+    try:
+        fo = read_fo_table(work, "forces", "force.dat")
+        ft = fo["Time"]
+        split = {"cd_pressure_mean": [2.0 * f / (U_INF ** 2 * D) for f in fo["pressure_x"]],
+                 "cd_viscous_mean": [2.0 * f / (U_INF ** 2 * D) for f in fo["viscous_x"]]}
+    except (RuntimeError, KeyError):
+        pass
     tg = wg["Time"]
     gkey = [k for k in wg if k != "Time"][0]
     nu_t = [D * g / (T_WALL - T_INF) for g in wg[gkey]]
@@ -311,6 +326,8 @@ def main(argv=None):
                                           min(c for t, c in zip(ts, cl) if t >= ta))])
         ta, tb = win["t_start"], win["t_end"]
         metrics["cd_mean"] = time_average(ts, cd, ta, tb)
+        for part, col in split.items():
+            metrics[part] = time_average(ft, col, ta, tb)
         seg_cd = [c for t, c in zip(ts, cd) if ta <= t <= tb]
         metrics["cd_amplitude"] = 0.5 * (max(seg_cd) - min(seg_cd))
         metrics["cl_amplitude"] = sum(win["amplitudes"]) / len(win["amplitudes"])
@@ -333,6 +350,8 @@ def main(argv=None):
         # drift over the last 10 time units (pimpleFoam) or the last 10 % of the iterations
         t10 = t_last - (0.1 * t_last if steady_solver else 10.0)
         metrics["cd_mean"] = cd[-1]
+        for part, col in split.items():
+            metrics[part] = col[-1]
         metrics["cl_amplitude"] = 0.0
         metrics["cl_final"] = cl[-1]
         metrics["strouhal"] = None
