@@ -376,6 +376,37 @@ def nusselt_from_profile(n, temperature, t_wall: float, t_inf: float, d: float =
     return -d * wall_gradient(n, temperature, order, points) / (t_wall - t_inf)
 
 
+def particle_noise(x, y, v, targets, dx: float, radius: float = 1.9) -> np.ndarray:
+    """Particle-scale noise of a field v on scattered points: for each target index i, v_i minus
+    the value at x_i of the least-squares plane through its neighbours j != i within
+    radius * dx (1.9: on a square lattice the 4 nearest and the 4 diagonal ones, of the other
+    and of the same parity). A smooth field leaves O(dx^2) (its curvature); an odd-even (checkerboard)
+    pattern or particle noise leaves its own amplitude, which averaging over the neighbours
+    cannot hide. NaN for a target with fewer than 6 neighbours."""
+    x, y, v = (np.asarray(a, dtype=float) for a in (x, y, v))
+    targets = np.asarray(targets, dtype=int)
+    out = np.full(len(targets), np.nan)
+    r2 = (radius * dx) ** 2
+    # neighbour search by cells of the search radius
+    h = radius * dx
+    cx, cy = np.floor(x / h).astype(np.int64), np.floor(y / h).astype(np.int64)
+    cells: Dict[Tuple[int, int], List[int]] = {}
+    for k, key in enumerate(zip(cx.tolist(), cy.tolist())):
+        cells.setdefault(key, []).append(k)
+    for n, i in enumerate(targets):
+        cand = [j for a in (-1, 0, 1) for b in (-1, 0, 1)
+                for j in cells.get((int(cx[i]) + a, int(cy[i]) + b), ())]
+        cand = np.asarray(cand, dtype=int)
+        ddx, ddy = x[cand] - x[i], y[cand] - y[i]
+        keep = (ddx * ddx + ddy * ddy < r2) & (cand != i)
+        if keep.sum() < 6:
+            continue
+        a = np.column_stack([np.ones(keep.sum()), ddx[keep], ddy[keep]])
+        coef, *_ = np.linalg.lstsq(a, v[cand[keep]], rcond=None)
+        out[n] = v[i] - coef[0]
+    return out
+
+
 def relative_error(value, reference) -> float:
     """(value - reference) / |reference|; NaN when either is missing or the reference is 0."""
     if value is None or reference is None:

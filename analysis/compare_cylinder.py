@@ -10,7 +10,9 @@ series.csv, nu_local.csv). Metrics missing from summary.json are computed from s
 t >= t_min (default: the second half of the run): Cd mean, Cl amplitude (half peak-to-peak,
 averaged over whole periods), Strouhal number (upward crossings), mean Nu; the recirculation
 length L/D is the mean over the frames of the statistics window (summary.json's
-`statistics_from`, or t_min), with their number and spread.
+`statistics_from`, or t_min), with their number and spread; over the same frames, the
+particle-scale pressure noise next to the cylinder (`pressure_noise`: a checkerboard shows
+there at its amplitude).
 
 --ref: the root of the reference results; the meshes found in REF/re<RE>/{coarse,medium,fine}
 are shown, and the finest one is the reference for the relative errors; the change from the
@@ -32,6 +34,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
+import plot_frames  # noqa: E402  (the case's stream scales, one reader of case.toml)
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "openfoam_ref", "heated_cylinder"))
 from extract import recirculation_length  # noqa: E402  (the reference's rule, one for both)
@@ -81,24 +84,41 @@ def centreline_u(frame, dx, x_rear=0.5):
     return xs[ok], su[ok] / n[ok]
 
 
-def body_centre(run_dir):
-    """Centre of the first body in the run's case.toml ((0, 0) without one)."""
-    path = os.path.join(run_dir, "case.toml")
-    if not os.path.exists(path):
-        return 0.0, 0.0
-    import tomllib
-    with open(path, "rb") as fh:
-        bodies = tomllib.load(fh).get("body", [])
-    c = bodies[0].get("center", [0.0, 0.0]) if bodies else [0.0, 0.0]
-    return float(c[0]), float(c[1])
+def body_of(case):
+    """(centre x, centre y, diameter) of the first body of a case ((0, 0, 1) without one)."""
+    bodies = case.get("body", []) or []
+    b = bodies[0] if bodies else {}
+    c = b.get("center", [0.0, 0.0])
+    return float(c[0]), float(c[1]), float(b.get("diameter", 1.0))
 
 
-def sph_recirculation_length(run_dir, dx, t_min=None):
-    """L/D of an SPH run by the reference's rule (the first change of u on the centre line from
-    negative to positive behind the rear, x = 0.5), averaged over the frames at t >= t_min
-    (default: the last frame only): a single frame carries the acoustic ringing of the channel
-    (±5% at Re = 20). Returns (mean, number of frames, standard deviation over them), or None
-    without frames."""
+# the band next to the cylinder where the particle-scale pressure noise is measured, R < r <
+# R + NOISE_BAND D: the particles whose pressure makes the surface force
+NOISE_BAND = 0.5
+
+
+def pressure_noise(frame, cx, cy, d, dx, q):
+    """Particle-scale noise of the pressure next to the cylinder, in units of q = ½ρ0U² (Cp):
+    the residuals of `common.particle_noise` of the fluid particles with R < r < R + NOISE_BAND
+    D (a checkerboard shows its amplitude there, a smooth field O(Δx²))."""
+    fl = frame["fluid"]
+    x, y, p = frame["x"][fl], frame["y"][fl], frame["pressure"][fl]
+    r = np.hypot(x - cx, y - cy)
+    near = r < 0.5 * d + NOISE_BAND * d + 3 * dx
+    x, y, p, r = x[near], y[near], p[near], r[near]
+    targets = np.nonzero(r < 0.5 * d + NOISE_BAND * d)[0]
+    res = common.particle_noise(x, y, p / q, targets, dx)
+    return res[np.isfinite(res)]
+
+
+def sph_frame_metrics(run_dir, dx, t_min=None):
+    """From the frames at t >= t_min (default: the last frame only): L/D by the reference's
+    rule (the first change of u on the centre line from negative to positive behind the rear,
+    x = 0.5), averaged over the frames (a single frame carries the acoustic ringing of the
+    channel, ±5% at Re = 20), and the pressure noise next to the cylinder (`pressure_noise`)
+    over them. Returns {"recirculation_length": (mean, frames, std) or None,
+    "pressure_noise": (rms, max |.|, frames, particles per frame) or None}, or None without
+    frames."""
     pvd = os.path.join(run_dir, "frames.pvd")
     if not os.path.exists(pvd):
         return None
@@ -106,19 +126,27 @@ def sph_recirculation_length(run_dir, dx, t_min=None):
     if not frames:
         return None
     chosen = [p for t, p in frames if t_min is not None and t >= t_min - 1e-9] or [frames[-1][1]]
-    # coordinates relative to the cylinder's centre (the reference has it at the origin)
-    cx, cy = body_centre(run_dir)
-    values = []
+    case = plot_frames.read_case(run_dir)
+    cx, cy, d = body_of(case)
+    st = plot_frames.stream(case)
+    values, noise = [], []
     for path in chosen:
         frame = common.read_frame(path)
-        frame = dict(frame, x=frame["x"] - cx, y=frame["y"] - cy)
-        xs, us = centreline_u(frame, dx)
+        if st is not None:
+            noise.append(pressure_noise(frame, cx, cy, d, dx, st.q))
+        # coordinates relative to the cylinder's centre (the reference has it at the origin)
+        xs, us = centreline_u(dict(frame, x=frame["x"] - cx, y=frame["y"] - cy), dx)
         lr = recirculation_length(list(xs), list(us)) if len(xs) else None
         if lr is not None:
             values.append(lr)
-    if not values:
-        return None
-    return float(np.mean(values)), len(values), float(np.std(values))
+    out = {"recirculation_length": None, "pressure_noise": None}
+    if values:
+        out["recirculation_length"] = (float(np.mean(values)), len(values), float(np.std(values)))
+    if noise and sum(len(n) for n in noise):
+        a = np.concatenate(noise)
+        out["pressure_noise"] = (float(np.sqrt(np.mean(a * a))), float(np.abs(a).max()),
+                                 len(noise), int(round(len(a) / len(noise))))
+    return out
 
 
 def sph_metrics(run_dir, t_min=None):
@@ -153,16 +181,19 @@ def sph_metrics(run_dir, t_min=None):
     t_stats = metrics.get("statistics_from")
     if t_min is not None or not common.finite(t_stats):
         t_stats = t0 if series is not None else None
-    if not common.finite(metrics.get("recirculation_length")) and "dx" in summary:
+    fm = None
+    if "dx" in summary:
         try:
-            lr = sph_recirculation_length(run_dir, float(summary["dx"]), t_stats)
+            fm = sph_frame_metrics(run_dir, float(summary["dx"]), t_stats)
         except (OSError, ValueError, KeyError, ImportError):
-            lr = None
-        if lr is not None:
-            metrics["recirculation_length"] = lr[0]
-            metrics["recirculation_length_frames"] = lr[1]
-            metrics["recirculation_length_std"] = lr[2]
-            computed.append("recirculation_length")
+            fm = None
+    lr = fm and fm["recirculation_length"]
+    if not common.finite(metrics.get("recirculation_length")) and lr:
+        metrics["recirculation_length"] = lr[0]
+        metrics["recirculation_length_frames"] = lr[1]
+        metrics["recirculation_length_std"] = lr[2]
+        computed.append("recirculation_length")
+    noise = fm and fm["pressure_noise"]
     nu_local = None
     if os.path.exists(os.path.join(run_dir, "nu_local.csv")):
         nu_local = common.read_nu_local(run_dir, fold=True)
@@ -173,7 +204,7 @@ def sph_metrics(run_dir, t_min=None):
     if "dx" in summary:
         label += f" (dx={summary['dx']:g})"
     return dict(label=label, dir=run_dir, metrics=metrics, computed=computed, series=series,
-                nu_local=nu_local, summary=summary, balance=balance)
+                nu_local=nu_local, summary=summary, balance=balance, noise=noise)
 
 
 def open_balance(series, t0):
@@ -335,6 +366,19 @@ def markdown(result, sph, refs):
             lines.append(f"| {LABELS[q]} | {s['label']} | {_fmt(d['value'])} | "
                          f"{_pct(d['rel_error_vs_openfoam'])} | {_pct(d['rel_error_vs_literature'])} |")
     lines.append("")
+    if any(x.get("noise") for x in sph):
+        _table_head(lines, "Particle-scale pressure noise next to the cylinder",
+                    ["SPH run", "frames", "particles per frame", "rms (Cp)", "max (Cp)"])
+        for x in sph:
+            if x.get("noise"):
+                rms, mx, nf, npart = x["noise"]
+                lines.append(f"| {x['label']} | {nf} | {npart} | {_fmt(rms)} | {_fmt(mx)} |")
+        lines.append("")
+        lines.append(f"Fluid particles with R < r < R + {NOISE_BAND:g} D in the frames of the "
+                     "statistics window: each particle's Cp minus the value of the least-squares "
+                     "plane through its neighbours within 1.9 Δx (`common.particle_noise`). A "
+                     "checkerboard leaves its amplitude, a smooth field O(Δx²).")
+        lines.append("")
     if result["nu_local"]:
         _table_head(lines, "Local Nusselt number Nu(θ), folded onto 0–180°",
                 ["SPH run", "rms difference", "relative rms", "max difference", "mean bias"])
@@ -501,6 +545,8 @@ def main(argv=None):
     if not refs:
         print(f"compare_cylinder: no reference results in {a.ref}/re{a.re}/", file=sys.stderr)
     result = build_comparison(sph, refs, a.re)
+    result["pressure_noise"] = {x["label"]: dict(zip(("rms", "max", "frames", "particles"), x["noise"]))
+                                for x in sph if x.get("noise")}
     md = markdown(result, sph, refs)
     with open(os.path.join(out, "comparison.md"), "w") as fh:
         fh.write(md)

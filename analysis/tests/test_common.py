@@ -145,3 +145,41 @@ def test_readers(tmp_path):
     assert common.read_metrics(str(tmp_path))["cd_mean"] == 1.5
     with pytest.raises(ValueError):
         common.read_series(str(tmp_path / "nu_local.csv"))
+
+
+def _lattice(n):
+    """A square lattice of spacing 1/n on [0, 1]^2 and its interior points (2 dx from the edge)."""
+    dx = 1.0 / n
+    g = (np.arange(n) + 0.5) * dx
+    x, y = (a.ravel() for a in np.meshgrid(g, g))
+    inner = np.nonzero((x > 2 * dx) & (x < 1 - 2 * dx) & (y > 2 * dx) & (y < 1 - 2 * dx))[0]
+    return x, y, dx, inner
+
+
+def test_particle_noise_of_a_smooth_field_falls_as_dx_squared():
+    errs = []
+    for n in (20, 40):
+        x, y, dx, inner = _lattice(n)
+        r = common.particle_noise(x, y, np.sin(3 * x) * np.cos(2 * y), inner, dx)
+        errs.append(np.sqrt(np.mean(r * r)))
+    # the curvature term, -(3/8) dx^2 (v_xx + v_yy) on the lattice: (3/8) 13 dx^2 at most
+    assert errs[1] < 3 / 8 * 13 / 40 ** 2
+    assert math.log2(errs[0] / errs[1]) == pytest.approx(2.0, abs=0.1)
+
+
+def test_particle_noise_sees_a_checkerboard_and_random_noise_at_their_amplitude():
+    x, y, dx, inner = _lattice(40)
+    i, j = np.rint(x / dx - 0.5).astype(int), np.rint(y / dx - 0.5).astype(int)
+    smooth = np.sin(3 * x) * np.cos(2 * y)
+    eps = 0.05
+    board = smooth + eps * (-1.0) ** (i + j)
+    r = common.particle_noise(x, y, board, inner, dx)
+    # the neighbours within 1.9 dx: 4 of the other colour (distance 1), 4 of the same
+    # (sqrt 2): their plane sits at 0, so the residual is the board's +-eps
+    assert np.sqrt(np.mean(r * r)) == pytest.approx(eps, rel=0.02)
+    rng = np.random.default_rng(3)
+    sigma = 0.02
+    noisy = smooth + sigma * rng.standard_normal(len(x))
+    r = common.particle_noise(x, y, noisy, inner, dx)
+    # one value against the plane through 8 others (symmetric: its intercept is their mean)
+    assert np.sqrt(np.mean(r * r)) == pytest.approx(sigma * math.sqrt(1 + 1 / 8), rel=0.06)

@@ -144,10 +144,33 @@ def test_recirculation_length_from_a_synthetic_frame():
     assert compare_cylinder.recirculation_length(list(cx), list(cu)) == 0.0
 
 
-def test_body_centre_from_the_case(tmp_path):
+def test_body_from_the_case(tmp_path):
     (tmp_path / "case.toml").write_text('[[body]]\nshape = "circle"\ncenter = [6.0, 5.0]\ndiameter = 1.0\n')
-    assert compare_cylinder.body_centre(str(tmp_path)) == (6.0, 5.0)
-    assert compare_cylinder.body_centre(str(tmp_path / "none")) == (0.0, 0.0)
+    case = compare_cylinder.plot_frames.read_case(str(tmp_path))
+    assert compare_cylinder.body_of(case) == (6.0, 5.0, 1.0)
+    assert compare_cylinder.body_of(compare_cylinder.plot_frames.read_case(str(tmp_path / "none"))) == (0.0, 0.0, 1.0)
+
+
+def test_pressure_noise_next_to_the_cylinder():
+    # particles on a lattice around a cylinder D = 1 at (0, 0); Cp = p / q with q = 2
+    dx = 1.0 / 30
+    g = np.arange(-1.5, 1.5, dx) + 0.5 * dx
+    x, y = [a.ravel() for a in np.meshgrid(g, g)]
+    i, j = np.rint((x + 1.5) / dx - 0.5).astype(int), np.rint((y + 1.5) / dx - 0.5).astype(int)
+    keep = np.hypot(x, y) > 0.5
+    x, y, i, j = x[keep], y[keep], i[keep], j[keep]
+    q = 2.0
+    smooth = q * (1.0 - 4.0 * y * y / (x * x + y * y))   # potential-flow-like Cp on the surface
+    frame = {"x": x, "y": y, "fluid": np.ones(len(x), bool), "pressure": smooth}
+    res = compare_cylinder.pressure_noise(frame, 0.0, 0.0, 1.0, dx, q)
+    # the band 0.5 < r < 1.0 holds (pi (1 - 0.25)) / dx^2 particles; the smooth field leaves
+    # a residual of order dx^2 (its curvature; the particles next to the surface see it one-sided)
+    assert len(res) == pytest.approx(np.pi * 0.75 / dx ** 2, rel=0.05)
+    assert np.sqrt(np.mean(res ** 2)) < 0.01
+    eps = 0.1
+    frame["pressure"] = smooth + q * eps * (-1.0) ** (i + j)
+    res = compare_cylinder.pressure_noise(frame, 0.0, 0.0, 1.0, dx, q)
+    assert np.sqrt(np.mean(res ** 2)) == pytest.approx(eps, rel=0.05)
 
 
 def test_open_balance_over_the_window():
