@@ -290,7 +290,8 @@ def build_comparison(sph, refs, re):
         # steady flow: lift crossings of an SPH run are acoustic ringing, not shedding
         quantities.remove("strouhal")
     if re >= 50 and "recirculation_length" in quantities and not any(
-            common.finite(r["metrics"].get("recirculation_length")) for r in sph + refs):
+            common.finite(r["metrics"].get("recirculation_length")) for r in refs):
+        # shedding: a frame's recirculation length is a phase's, and the reference has none
         quantities.remove("recirculation_length")
     result = {"re": re, "reference": ref["label"] if ref else None, "quantities": {},
               "nu_local": {}}
@@ -346,17 +347,18 @@ def markdown(result, sph, refs):
         row.append(f"{e['literature'][0]:g}–{e['literature'][1]:g}" if e["literature"] else "–")
         lines.append("| " + " | ".join(row) + " |")
     lines.append("")
-    if any(s["computed"] for s in sph):
+    shown_lr = "recirculation_length" in result["quantities"]
+    if any(q in result["quantities"] for s in sph for q in s["computed"]):
         lines.append("\\* computed from series.csv (the run's summary.json has no value); L/D: the "
                      "mean over the frames of the statistics window.")
         lines.append("")
     for x in sph:
         m = x["metrics"]
-        if "recirculation_length_frames" in m:
+        if shown_lr and "recirculation_length_frames" in m:
             lines.append("- %s: L/D over %d frame(s), standard deviation %s"
                          % (x["label"], m["recirculation_length_frames"],
                             _fmt(m["recirculation_length_std"])))
-    if any("recirculation_length_frames" in x["metrics"] for x in sph):
+    if shown_lr and any("recirculation_length_frames" in x["metrics"] for x in sph):
         lines.append("")
     _table_head(lines, "Relative errors of the SPH runs",
                 ["quantity", "SPH run", "value", "vs OpenFOAM", "vs literature"])
