@@ -209,8 +209,12 @@ impl RunOutput {
             let line: Vec<&str> = map.iter().map(|k| k.and_then(|k| old.get(k).copied()).unwrap_or("nan")).collect();
             writeln!(w, "{}", line.join(","))?;
         }
-        eprintln!("series.csv: the rows before the checkpoint gain the columns this version adds ({}), as nan",
-            names.iter().filter(|n| !self.columns.contains(n)).map(String::as_str).collect::<Vec<_>>().join(", "));
+        let added: Vec<&str> = names.iter().filter(|n| !self.columns.contains(n)).map(String::as_str).collect();
+        if added.is_empty() {
+            eprintln!("series.csv: its columns are put in this version's order");
+        } else {
+            eprintln!("series.csv: the rows before the checkpoint gain the columns this version adds ({}), as nan", added.join(", "));
+        }
         self.columns = names;
         self.series = Some(w);
         Ok(())
