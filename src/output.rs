@@ -103,13 +103,16 @@ pub struct RunOutput {
     series: Option<BufWriter<fs::File>>,
     columns: Vec<String>,
     rows: usize,
+    /// Reopened for a resumed run: the next row's columns are checked against the file's once
+    /// (`migrate_series`).
+    reopened: bool,
 }
 
 impl RunOutput {
     /// Creates `dir` and `dir/frames`.
     pub fn create(dir: &Path) -> io::Result<RunOutput> {
         fs::create_dir_all(dir.join("frames"))?;
-        Ok(RunOutput { dir: dir.to_path_buf(), frames: Vec::new(), series: None, columns: Vec::new(), rows: 0 })
+        Ok(RunOutput { dir: dir.to_path_buf(), frames: Vec::new(), series: None, columns: Vec::new(), rows: 0, reopened: false })
     }
 
     /// Reopens `dir` to continue a run from a checkpoint: `frames` are the frames written up to
@@ -131,7 +134,7 @@ impl RunOutput {
         }
         w.flush()?;
         let columns = header.split(',').map(str::to_string).collect();
-        let out = RunOutput { dir: dir.to_path_buf(), frames, series: Some(w), columns, rows };
+        let out = RunOutput { dir: dir.to_path_buf(), frames, series: Some(w), columns, rows, reopened: true };
         out.write_pvd()?;
         Ok(out)
     }
@@ -176,9 +179,11 @@ impl RunOutput {
             writeln!(w, "{}", self.columns.join(","))?;
             self.series = Some(w);
         }
-        if row.len() != self.columns.len() || row.iter().zip(&self.columns).any(|((k, _), c)| k != c) {
+        let same = |cols: &[String]| row.len() == cols.len() && row.iter().zip(cols).all(|((k, _), c)| k == c);
+        if std::mem::take(&mut self.reopened) && !same(&self.columns) {
             self.migrate_series(row)?;
         }
+        debug_assert!(same(&self.columns), "series.csv columns changed within a run");
         let w = self.series.as_mut().unwrap();
         let line: Vec<String> = row.iter().map(|(_, v)| format!("{}", Num(*v))).collect();
         writeln!(w, "{}", line.join(","))?;

@@ -140,10 +140,10 @@ impl OpenBoundaries {
         case.open_boundary.iter().enumerate().find(|(_, o)| o.side == side).map_or(0.0, |(i, _)| case.buffer_layers(i) as f64 * case.numerics.dx)
     }
 
-    #[inline]
     /// Counts mass m (and m T) crossing an interface of a buffer of `kind`, into the domain or
     /// out of it: `mass_in` is the net mass in through the inflows, `mass_out` the net mass out
     /// through the outflows.
+    #[inline]
     fn count(&mut self, kind: OpenKind, into_domain: bool, m: f64, mt: f64) {
         let (mass, heat) = match kind {
             OpenKind::Inflow => (&mut self.mass_in, &mut self.mt_in),
@@ -154,6 +154,7 @@ impl OpenBoundaries {
         *heat += s * mt;
     }
 
+    #[inline]
     fn buffer_at(&self, x: f64) -> Option<usize> {
         self.by_half[if x < self.mid { 0 } else { 1 }]
     }
