@@ -294,7 +294,9 @@ def build_comparison(sph, refs, re):
         # shedding: a frame's recirculation length is a phase's, and the reference has none
         quantities.remove("recirculation_length")
     result = {"re": re, "reference": ref["label"] if ref else None, "quantities": {},
-              "nu_local": {}}
+              "nu_local": {},
+              "pressure_noise": {s["label"]: dict(zip(("rms", "max", "frames", "particles"), s["noise"]))
+                                 for s in sph if s.get("noise")}}
     for q in quantities:
         entry = {"literature": list(lit[q][:2]) if q in lit else None,
                  "literature_note": lit[q][2] if q in lit else None,
@@ -368,13 +370,11 @@ def markdown(result, sph, refs):
             lines.append(f"| {LABELS[q]} | {s['label']} | {_fmt(d['value'])} | "
                          f"{_pct(d['rel_error_vs_openfoam'])} | {_pct(d['rel_error_vs_literature'])} |")
     lines.append("")
-    if any(x.get("noise") for x in sph):
+    if result["pressure_noise"]:
         _table_head(lines, "Particle-scale pressure noise next to the cylinder",
                     ["SPH run", "frames", "particles per frame", "rms (Cp)", "max (Cp)"])
-        for x in sph:
-            if x.get("noise"):
-                rms, mx, nf, npart = x["noise"]
-                lines.append(f"| {x['label']} | {nf} | {npart} | {_fmt(rms)} | {_fmt(mx)} |")
+        for label, d in result["pressure_noise"].items():
+            lines.append(f"| {label} | {d['frames']} | {d['particles']} | {_fmt(d['rms'])} | {_fmt(d['max'])} |")
         lines.append("")
         lines.append(f"Fluid particles with R < r < R + {NOISE_BAND:g} D in the frames of the "
                      "statistics window: each particle's Cp minus the value of the least-squares "
@@ -547,8 +547,6 @@ def main(argv=None):
     if not refs:
         print(f"compare_cylinder: no reference results in {a.ref}/re{a.re}/", file=sys.stderr)
     result = build_comparison(sph, refs, a.re)
-    result["pressure_noise"] = {x["label"]: dict(zip(("rms", "max", "frames", "particles"), x["noise"]))
-                                for x in sph if x.get("noise")}
     md = markdown(result, sph, refs)
     with open(os.path.join(out, "comparison.md"), "w") as fh:
         fh.write(md)
