@@ -215,6 +215,7 @@ def field_stats(mesh, alpha, theta, rho_air=dbc.RHO_A):
 
 # ---------------------------------------------------------------------------- extraction
 def time_dirs(case_dir):
+    """(t, dirname) of the field directories holding alpha.water, in time order."""
     out = []
     for d in os.listdir(case_dir):
         try:

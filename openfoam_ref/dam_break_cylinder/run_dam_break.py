@@ -43,18 +43,6 @@ def run(cmd, cwd, logname, append=False):
         sys.exit(1)
 
 
-def time_dirs(case_dir):
-    out = []
-    for d in os.listdir(case_dir):
-        try:
-            t = float(d)
-        except ValueError:
-            continue
-        if os.path.isfile(os.path.join(case_dir, d, "alpha.water")):
-            out.append((t, d))
-    return sorted(out)
-
-
 def set_control(case_dir, end_time, write_interval):
     p = os.path.join(case_dir, "system/controlDict")
     lines = open(p).read().split("\n")
@@ -144,7 +132,7 @@ def main(argv=None):
             json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
             log("%s %s: resuming in %s" % (a.case, a.mesh, wd))
         for stop in stops(scene, t_end):
-            td = time_dirs(wd)
+            td = post.time_dirs(wd)
             latest = td[-1][0] if td else 0.0
             if latest >= stop - 1e-7:
                 continue
@@ -160,7 +148,7 @@ def main(argv=None):
         if not a.no_vtk:
             # the snapshots at the paper's t*; a scene without them: the final time
             names = ",".join(d for _, _, d in post.snapshot_dirs(wd, scene)) \
-                or time_dirs(wd)[-1][1]
+                or post.time_dirs(wd)[-1][1]
             if names:
                 fields = "alpha.water U p p_rgh" + (" thetaW thetaM" if dbc.heated(scene) else "")
                 run(["foamToVTK", "-time", names, "-fields", "(%s)" % fields], wd, "log.foamToVTK")
