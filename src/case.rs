@@ -72,6 +72,9 @@ pub struct Domain {
     /// Dirichlet temperature per tank wall; walls not listed are adiabatic.
     #[serde(default)]
     pub wall_temperature: BTreeMap<Side, f64>,
+    /// Dirichlet temperature on a segment of a tank wall (the rest of that wall adiabatic).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub heated_strip: Vec<HeatedStrip>,
     /// Tangential velocity of a moving tank wall (e.g. Couette); others are at rest.
     #[serde(default)]
     pub wall_velocity: BTreeMap<Side, [f64; 2]>,
@@ -79,6 +82,30 @@ pub struct Domain {
     /// fluid past them is removed and counted. On other sides leaving stops the run.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub open_sides: Vec<Side>,
+}
+
+/// A Dirichlet segment `from ≤ s ≤ to` of a tank wall, `s` the coordinate along the wall
+/// (x on the bottom and top, y on the left and right); a ghost is heated when its nearest point
+/// of the wall lies on the segment.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct HeatedStrip {
+    pub side: Side,
+    pub from: f64,
+    pub to: f64,
+    pub temperature: f64,
+}
+
+impl Domain {
+    /// The Dirichlet temperature of the tank wall on `side` at `s` along it (None: adiabatic).
+    pub fn wall_temperature_at(&self, side: Side, s: f64) -> Option<f64> {
+        self.wall_temperature.get(&side).copied().or_else(|| self.heated_strip.iter().find(|h| h.side == side && h.from <= s && s <= h.to).map(|h| h.temperature))
+    }
+
+    /// Every Dirichlet temperature of the tank walls, whole walls and strips.
+    pub fn wall_temperatures(&self) -> impl Iterator<Item = f64> + '_ {
+        self.wall_temperature.values().copied().chain(self.heated_strip.iter().map(|h| h.temperature))
+    }
 }
 
 /// Initial velocity field of a fluid block.
@@ -590,6 +617,23 @@ impl Case {
         for (s, u) in &d.wall_velocity {
             finite(&format!("domain.wall_velocity.{}", side_name(*s)), u)?;
         }
+        for (i, h) in d.heated_strip.iter().enumerate() {
+            let key = format!("domain.heated_strip[{i}]");
+            if !d.walls.contains(&h.side) {
+                return err(format!("{key}.side"), format!("the {} side has no wall (domain.walls)", side_name(h.side)));
+            }
+            if d.wall_temperature.contains_key(&h.side) {
+                return err(format!("{key}.side"), format!("the {} wall has a temperature for its whole length (domain.wall_temperature): give either, not both", side_name(h.side)));
+            }
+            let len = if matches!(h.side, Side::Bottom | Side::Top) { d.width } else { d.height };
+            if !(h.from.is_finite() && h.to.is_finite() && 0.0 <= h.from && h.from < h.to && h.to <= len) {
+                return err(&key, format!("needs 0 ≤ from < to ≤ {len} (the wall's length), got from = {}, to = {}", h.from, h.to));
+            }
+            if let Some(j) = d.heated_strip[..i].iter().position(|o| o.side == h.side && o.from < h.to && h.from < o.to) {
+                return err(&key, format!("overlaps domain.heated_strip[{j}] on the {} wall", side_name(h.side)));
+            }
+            temperature(&format!("{key}.temperature"), h.temperature)?;
+        }
 
         let n = &self.numerics;
         positive("numerics.dx", n.dx)?;
@@ -657,7 +701,7 @@ impl Case {
                 (None, _) => return err("material.cp", "is required when physics.heat is on"),
                 (_, None) => return err("material.conductivity", "is required when physics.heat is on"),
             }
-        } else if m.cp.is_some() || m.conductivity.is_some() || !d.wall_temperature.is_empty() {
+        } else if m.cp.is_some() || m.conductivity.is_some() || d.wall_temperatures().next().is_some() {
             return err("physics.heat", "is off, but thermal properties or wall temperatures are given: turn heat on or remove them");
         }
         if self.physics.artificial_viscosity && !self.physics.free_surface {

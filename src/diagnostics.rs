@@ -168,7 +168,7 @@ pub fn temperature_range(s: &Scene) -> Option<(f64, f64)> {
 /// The bounds of the maximum principle: the smallest and largest of the initial fluid
 /// temperatures and the Dirichlet wall and body temperatures.
 pub fn temperature_bounds(c: &crate::case::Case) -> (f64, f64) {
-    let vals = c.fluid.iter().filter_map(|b| b.temperature).chain(c.domain.wall_temperature.values().copied()).chain(c.body.iter().filter_map(|b| b.temperature));
+    let vals = c.fluid.iter().filter_map(|b| b.temperature).chain(c.domain.wall_temperatures()).chain(c.body.iter().filter_map(|b| b.temperature));
     vals.fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(v), a.1.max(v)))
 }
 

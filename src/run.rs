@@ -211,7 +211,7 @@ fn run_from(case: &Case, opts: &RunOptions, start: Start, observe: &mut dyn FnMu
         out.write_case(&case.to_toml()).map_err(|e| e.to_string())?;
     }
     let e0 = st.energy0;
-    let has_tank_heat = !case.domain.wall_temperature.is_empty();
+    let has_tank_heat = case.domain.wall_temperatures().next().is_some();
     let coefficients = crate::diagnostics::CylinderCoefficients::of(case);
     let body_cols: Vec<[String; 3]> = (0..case.body.len()).map(|b| [format!("fx_{b}"), format!("fy_{b}"), format!("q_{b}")]).collect();
     let wall0 = st.wall_seconds;

@@ -175,9 +175,11 @@ impl Walls {
         };
         for &side in &d.walls {
             let vel = d.wall_velocity.get(&side).copied().unwrap_or([0.0; 2]);
-            let tw = d.wall_temperature.get(&side).copied();
             let ext = [crate::boundary::open::OpenBoundaries::depth(case, Side::Left), crate::boundary::open::OpenBoundaries::depth(case, Side::Right)];
             for g in tank_ghosts(side, d.width, d.height, dx, layers, &d.walls, ext) {
+                // the ghost's nearest wall point, g.p + depth·n, along the wall
+                let along = if matches!(side, Side::Bottom | Side::Top) { g.p[0] + g.depth * g.n[0] } else { g.p[1] + g.depth * g.n[1] };
+                let tw = d.wall_temperature_at(side, along);
                 add(&mut w, g, -1, vel, d.wall_condition, tw);
             }
         }
