@@ -26,6 +26,18 @@ dx = 0.03 (and 0.02, 0.015) that put grid lines on x = 1 m and y = 2 m; fields w
 
     pysph               the SPH `dam_break_pysph` case
 
+Heated pool (SPEC §3, "a pool whose floor is suddenly hot" and "thin films", case heat_pool):
+still water of depth H at 300 K in a narrow tank of floor width POOL_WIDTH = 0.01 m, air above
+it up to 1.5 H under a closed, adiabatic top (noSlip, as the heated tank's walls), symmetry
+sides; the floor (patch `floor`, noSlip) is heated to 1000 K from t = 0 with the heated bodies'
+boundary condition. The problem is 1D (the closed top and incompressibility keep the column at
+rest). Uniform square cells of side h; H/h = N cells across the depth, ceil(N/2) cells of air,
+max(1, round(W/h)) cells across the floor (square for even N); mesh names coarse, medium,
+fine, smoke and n<N> (any N); fields written every 0.01 s; no t*.
+
+    pool                H = 0.2 m, to t = 1.0 s; h = 5, 2.5, 1.25 mm (N = 40, 80, 160; smoke 20)
+    film                H = 0.02 m, to t = 0.5 s; N = 4, 8, 16 (coarse, medium, fine; smoke 2)
+
 Mesh: Cartesian, built by OpenFOAM's own tools from a script with one resolution parameter h
 (the background spacing): blockMesh (uniform h over the tank, one cell thick, `empty` front and
 back), two levels of 2D split-hex refinement (refineMesh in x and y only) in boxes around the
@@ -85,6 +97,7 @@ metrics.json carries the heat balance of all four.
 import argparse
 import math
 import os
+import re
 import sys
 
 # ---------------------------------------------------------------------------- constants
@@ -109,6 +122,16 @@ COLUMN = {"heated": (1.0, 0.6), "plain": (A_PLAIN, 2 * A_PLAIN), "pysph": (1.0, 
 L_REF = {"heated": L_WY, "plain": A_PLAIN / 2, "pysph": 0.5}   # t* = t sqrt(g / L_REF)
 WRITE_DT = {"heated": 0.02, "plain": 0.005, "pysph": 0.05}    # field writes (s), also at every t*
 OPEN_TOP = ("pysph",)                   # kinds whose tank top is the atmosphere
+POOL_CASE = "heat_pool"                 # the heated pool's case: its variants are its scenes
+POOL_DEPTH = {"pool": 0.2, "film": 0.02}   # water depth H (m) of each variant
+POOL_SCENES = tuple(sorted(POOL_DEPTH))
+POOL_WIDTH = 0.01                       # floor width W (m): symmetry sides, a 1D problem
+for _s, _h in POOL_DEPTH.items():
+    TANK[_s] = (POOL_WIDTH, 1.5 * _h)   # at even N; see Mesh.pool_cells
+    COLUMN[_s] = (POOL_WIDTH, _h)
+    L_REF[_s] = _h                      # t* = t sqrt(g/H): not used by the pool
+    WRITE_DT[_s] = 0.01
+MAX_DT = 0.01                           # maxDeltaT (s) of every scene
 R_CYL = 0.1
 HALF_SQ = 0.1
 
@@ -117,8 +140,9 @@ MESHES = {"heated": {"coarse": 1.0 / 40.0, "medium": 1.0 / 60.0, "fine": 1.0 / 8
                      "smoke": 1.0 / 20.0},
           "plain": {"coarse": A_PLAIN / 20, "medium": A_PLAIN / 40, "fine": A_PLAIN / 80,
                     "smoke": A_PLAIN / 10},
-          "pysph": {"coarse": 1.0 / 33, "medium": 1.0 / 50, "fine": 1.0 / 66, "smoke": 1.0 / 10}}
-MESH_NAMES = sorted(MESHES["heated"])
+          "pysph": {"coarse": 1.0 / 33, "medium": 1.0 / 50, "fine": 1.0 / 66, "smoke": 1.0 / 10},
+          "pool": {"coarse": 0.005, "medium": 0.0025, "fine": 0.00125, "smoke": 0.01},
+          "film": {"coarse": 0.02 / 4, "medium": 0.02 / 8, "fine": 0.02 / 16, "smoke": 0.02 / 2}}
 
 SCENES = {
     "cylinder": [("cylinder", (1.5, 0.2))],
@@ -126,6 +150,8 @@ SCENES = {
     "cylinder_square": [("cylinder", (1.5, 0.2)), ("square", (1.9, 0.2))],
     "plain": [],
     "pysph": [],
+    "pool": [],
+    "film": [],
 }
 CASE_NAMES = {"dam_break_cylinder": "cylinder",
               "dam_break_two_cylinders": "two_cylinders",
@@ -136,19 +162,57 @@ T_STARS = {"cylinder": [2.43, 4.04, 5.82, 6.79, 8.90, 47.63],
            "two_cylinders": [2.43, 4.04, 5.82, 6.79],
            "cylinder_square": [2.43, 4.04, 5.82, 6.79],
            "plain": [],                # plain: one run, field writes every 0.005 s exactly
-           "pysph": []}                # pysph: one run, field writes every 0.05 s exactly
-T_END = {"plain": 0.3, "pysph": 1.0}            # default end time (s), where not T_STAR_END
+           "pysph": [],                # pysph: one run, field writes every 0.05 s exactly
+           "pool": [], "film": []}     # heated pool: one run, field writes every 0.01 s
+T_END = {"plain": 0.3, "pysph": 1.0, "pool": 1.0, "film": 0.5}   # default end (s), where not T_STAR_END
 T_STAR_END = {"cylinder": 8.90, "two_cylinders": 6.79, "cylinder_square": 6.79}
 
 
 def kind(scene):
-    """"plain", "pysph" (no bodies, no heat) or "heated": selects TANK, COLUMN, L_REF, WRITE_DT,
-    MESHES."""
-    return scene if scene in ("plain", "pysph") else "heated"
+    """"plain", "pysph" (no bodies, no heat), "pool", "film" (the heated pool) or "heated":
+    selects TANK, COLUMN, L_REF, WRITE_DT, MESHES."""
+    return scene if scene in ("plain", "pysph") + POOL_SCENES else "heated"
+
+
+def pool(scene):
+    """The heated pool's variants: the floor is the heated wall, no bodies."""
+    return scene in POOL_SCENES
 
 
 def heated(scene):
-    return kind(scene) == "heated"
+    return kind(scene) == "heated" or pool(scene)
+
+
+def heated_patches(scene):
+    """The patches held at 1000 K: the bodies, or the pool's floor."""
+    return ["floor"] if pool(scene) else ["body%d" % b for b in range(len(SCENES[scene]))]
+
+
+def scene_of(case, variant=None):
+    """The scene of a case (and, for the heated pool, of its variant); ValueError naming what
+    is missing or unknown."""
+    if case == POOL_CASE:
+        if variant not in POOL_SCENES:
+            raise ValueError("%s needs --variant %s (got %s)" % (case, "|".join(POOL_SCENES), variant))
+        return variant
+    if case not in CASE_NAMES:
+        raise ValueError("unknown case '%s'" % case)
+    if variant is not None:
+        raise ValueError("case %s has no variants (got --variant %s)" % (case, variant))
+    return CASE_NAMES[case]
+
+
+def mesh_spacing(scene, mesh):
+    """Background spacing h of a mesh name: MESHES of the scene's kind, and for the pool also
+    n<N> (N cells across the depth). ValueError naming the mesh otherwise."""
+    levels = MESHES[kind(scene)]
+    if mesh in levels:
+        return levels[mesh]
+    m = re.fullmatch(r"n([1-9][0-9]*)", mesh)
+    if pool(scene) and m:
+        return POOL_DEPTH[scene] / int(m.group(1))
+    raise ValueError("mesh '%s' unknown for scene %s (meshes: %s%s)"
+                     % (mesh, scene, ", ".join(sorted(levels)), ", n<N>" if pool(scene) else ""))
 
 
 def t_of_tstar(ts, scene="cylinder"):
@@ -196,9 +260,37 @@ class Mesh:
         self.h = h
         self.obstacles = SCENES[scene]
         self.tank = TANK[kind(scene)]
+        if pool(scene):
+            nx, nw, na = self.pool_cells()
+            self.tank = (POOL_WIDTH, (nw + na) * h)
+
+    def pool_cells(self):
+        """The pool's cells across the floor, across the depth (N = H/h, an integer) and in
+        the air above (ceil(N/2): the top at 1.5 H for even N)."""
+        depth = POOL_DEPTH[self.scene]
+        nw = int(round(depth / self.h))
+        if nw < 1 or abs(nw * self.h - depth) > 1e-9 * depth:
+            raise ValueError("pool: the depth %g m is not a whole number of cells h = %g m"
+                             % (depth, self.h))
+        return max(1, int(round(POOL_WIDTH / self.h))), nw, (nw + 1) // 2
 
     def nxy(self):
+        if pool(self.scene):
+            nx, nw, na = self.pool_cells()
+            return nx, nw + na
         return int(round(self.tank[0] / self.h)), int(round(self.tank[1] / self.h))
+
+    def walls(self):
+        """blockMeshDict patches of the tank (faces of the one block: (0 1 5 4) floor,
+        (1 2 6 5) right, (2 3 7 6) top, (3 0 4 7) left)."""
+        if pool(self.scene):
+            return ("    floor { type wall; faces ( (0 1 5 4) ); }\n"
+                    "    walls { type wall; faces ( (2 3 7 6) ); }\n"
+                    "    sides { type symmetry; faces ( (1 2 6 5) (3 0 4 7) ); }")
+        if kind(self.scene) in OPEN_TOP:
+            return ("    walls { type wall; faces ( (0 1 5 4) (1 2 6 5) (3 0 4 7) ); }\n"
+                    "    atmosphere { type patch; faces ( (2 3 7 6) ); }")
+        return "    walls { type wall; faces ( (0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7) ); }"
 
     def boxes(self):
         """The two refinement boxes (none without obstacles)."""
@@ -238,11 +330,7 @@ boundary
     frontAndBack { type empty; faces ( (0 3 2 1) (4 5 6 7) ); }
 %(bodies)s);
 mergePatchPairs ();
-""" % {"Lx": Lx, "Ly": Ly, "S": SPAN, "nx": nx, "ny": ny,
-       "walls": ("    walls { type wall; faces ( (0 1 5 4) (1 2 6 5) (3 0 4 7) ); }\n"
-                 "    atmosphere { type patch; faces ( (2 3 7 6) ); }"
-                 if kind(self.scene) in OPEN_TOP else
-                 "    walls { type wall; faces ( (0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7) ); }"),
+""" % {"Lx": Lx, "Ly": Ly, "S": SPAN, "nx": nx, "ny": ny, "walls": self.walls(),
        "bodies": "".join("    body%d { type wall; faces (); }\n" % b
                          for b in range(len(self.obstacles)))})
         return "".join(out)
@@ -318,9 +406,9 @@ WATER_VOLUME_FO = """    waterVolume
 """
 
 
-def controls(scene, nbody, max_co):
+def controls(scene):
     """The function objects of the case: for the plain scene only the water volume; for the
-    heated scenes the temperature routes, heat flows and forces."""
+    heated scenes the temperature routes, and heat flows and forces on each heated patch."""
     if not heated(scene):
         return [WATER_VOLUME_FO]
     fo = []
@@ -617,14 +705,14 @@ def controls(scene, nbody, max_co):
         log             false;
     }
 """ % (KAPPA, KAPPA, RHO_W * KAPPA))
-    for b in range(nbody):
+    for b, patch in enumerate(heated_patches(scene)):
         fo.append("""    heatFluxWater%(b)d
     {
-        // int grad(thetaW).n_out dA over body%(b)d: times rho_w c_p kappa 700 = heat into the water
+        // int grad(thetaW).n_out dA over %(p)s: times rho_w c_p kappa 700 = heat into the water
         type            surfaceFieldValue;
         libs            (fieldFunctionObjects);
         regionType      patch;
-        name            body%(b)d;
+        name            %(p)s;
         operation       areaNormalIntegrate;
         fields          (gradThetaW);
         writeFields     false;
@@ -634,11 +722,11 @@ def controls(scene, nbody, max_co):
     }
     heatFlux%(b)d
     {
-        // int grad(e).n_out dA over body%(b)d: times rho c_p kappa 700 = heat into the water (W)
+        // int grad(e).n_out dA over %(p)s: times rho c_p kappa 700 = heat into the water (W)
         type            surfaceFieldValue;
         libs            (fieldFunctionObjects);
         regionType      patch;
-        name            body%(b)d;
+        name            %(p)s;
         operation       areaNormalIntegrate;
         fields          (gradAlphaTheta);
         writeFields     false;
@@ -651,7 +739,7 @@ def controls(scene, nbody, max_co):
         type            surfaceFieldValue;
         libs            (fieldFunctionObjects);
         regionType      patch;
-        name            body%(b)d;
+        name            %(p)s;
         operation       areaNormalIntegrate;
         fields          (gradThetaM);
         writeFields     false;
@@ -664,7 +752,7 @@ def controls(scene, nbody, max_co):
         type            surfaceFieldValue;
         libs            (fieldFunctionObjects);
         regionType      patch;
-        name            body%(b)d;
+        name            %(p)s;
         operation       areaNormalIntegrate;
         fields          (gradTheta);
         writeFields     false;
@@ -676,7 +764,7 @@ def controls(scene, nbody, max_co):
     {
         type            forces;
         libs            (forces);
-        patches         (body%(b)d);
+        patches         (%(p)s);
         rho             rho;
         p               p;
         U               U;
@@ -685,7 +773,7 @@ def controls(scene, nbody, max_co):
         writeControl    timeStep;
         log             false;
     }
-""" % {"b": b})
+""" % {"b": b, "p": patch})
     # The solver writes the transported fields one step stale (its write precedes the function
     # objects of the step); <field>End copies them after this step's transport at each write
     # time, and run_dam_break.py puts their values into <field> before a restart.
@@ -703,7 +791,7 @@ def controls(scene, nbody, max_co):
     return fo
 
 
-def write_case(case_dir, scene, h, t_end=None, max_co=0.5):
+def write_case(case_dir, scene, h, t_end=None, max_co=0.5, max_dt=MAX_DT):
     m = Mesh(scene, h)
     nbody = len(m.obstacles)
     write(os.path.join(case_dir, "system/blockMeshDict"), m.block_mesh_dict())
@@ -724,8 +812,8 @@ writeMesh       false;
     os.chmod(os.path.join(case_dir, "mesh.sh"), 0o755)
     if t_end is None:
         t_end = default_t_end(scene)
-    tank = TANK[kind(scene)]
-    fo = controls(scene, nbody, max_co)
+    tank = m.tank
+    fo = controls(scene)
     write(os.path.join(case_dir, "system/controlDict"),
           header(scene, h, "dictionary", "system", "controlDict") + """
 application     interFoam;
@@ -746,7 +834,7 @@ runTimeModifiable yes;
 adjustTimeStep  yes;
 maxCo           %g;
 maxAlphaCo      %g;
-maxDeltaT       0.01;
+maxDeltaT       %g;
 
 DebugSwitches
 {
@@ -757,7 +845,7 @@ DebugSwitches
 functions
 {
 %s}
-""" % (t_end, WRITE_DT[kind(scene)], max_co, max_co, "".join(fo)))
+""" % (t_end, WRITE_DT[kind(scene)], max_co, max_co, max_dt, "".join(fo)))
     write(os.path.join(case_dir, "system/fvSchemes"),
           header(scene, h, "dictionary", "system", "fvSchemes") + """
 ddtSchemes      { default Euler; }
@@ -867,8 +955,9 @@ sigma 0;
     write(os.path.join(case_dir, "constant/turbulenceProperties"),
           header(scene, h, "dictionary", "constant", "turbulenceProperties")
           + "simulationType laminar;\n")
-    bodies = ["body%d" % b for b in range(nbody)]
-    fb = ("frontAndBack", ["type empty;"])
+    bodies = heated_patches(scene)
+    # the mesh's other patches, the same condition for every field
+    fb = [("frontAndBack", ["type empty;"])] + ([("sides", ["type symmetry;"])] if pool(scene) else [])
     # the atmosphere of OpenFOAM's damBreak tutorial: air (and water) leave and enter freely
     atm = {"U": [("atmosphere", ["type pressureInletOutletVelocity;", "value uniform (0 0 0);"])],
            "p_rgh": [("atmosphere", ["type totalPressure;", "p0 uniform 0;"])],
@@ -878,35 +967,34 @@ sigma 0;
         atm = {"U": [], "p_rgh": [], "alpha.water": []}
     write(os.path.join(case_dir, "0.orig/U"), field_file(
         scene, h, "volVectorField", "U", "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
-        [("walls", ["type noSlip;"])] + [(b, ["type noSlip;"]) for b in bodies] + atm["U"] + [fb]))
+        [("walls", ["type noSlip;"])] + [(b, ["type noSlip;"]) for b in bodies] + atm["U"] + fb))
     write(os.path.join(case_dir, "0.orig/p_rgh"), field_file(
         scene, h, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 0",
         [("walls", ["type fixedFluxPressure;", "value uniform 0;"])]
         + [(b, ["type fixedFluxPressure;", "value uniform 0;"]) for b in bodies] + atm["p_rgh"]
-        + [fb]))
+        + fb))
     write(os.path.join(case_dir, "0.orig/alpha.water"), field_file(
         scene, h, "volScalarField", "alpha.water", "[0 0 0 0 0 0 0]", "uniform 0",
         [("walls", ["type zeroGradient;"])] + [(b, ["type zeroGradient;"]) for b in bodies]
-        + atm["alpha.water"] + [fb]))
+        + atm["alpha.water"] + fb))
     if not heated(scene):
         return {"scene": scene, "h": h, "a_over_h": COLUMN[kind(scene)][0] / h, "max_co": max_co,
                 "cells_estimate": m.cells_estimate(), "n_bodies": 0, "t_end": t_end}
     body_bc = ["type exprMixed;", "value uniform 0;", 'valueExpr "1";',
                'gradientExpr "0";', 'fractionExpr "pos(alpha.water - 0.99)";']
-    write(os.path.join(case_dir, "0.orig/alphaTheta"), field_file(
-        scene, h, "volScalarField", "alphaTheta", "[0 0 0 0 0 0 0]", "uniform 0",
-        [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
-    write(os.path.join(case_dir, "0.orig/theta"), field_file(
-        scene, h, "volScalarField", "theta", "[0 0 0 0 0 0 0]", "uniform 0",
-        [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
-    write(os.path.join(case_dir, "0.orig/thetaM"), field_file(
-        scene, h, "volScalarField", "thetaM", "[0 0 0 0 0 0 0]", "uniform 0",
-        [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
-    write(os.path.join(case_dir, "0.orig/thetaW"), field_file(
-        scene, h, "volScalarField", "thetaW", "[0 0 0 0 0 0 0]", "uniform 0",
-        [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + [fb]))
-    info = {"scene": scene, "h": h, "h_body": h / 4, "max_co": max_co, "cells_estimate": m.cells_estimate(),
-            "n_bodies": nbody, "refine_boxes": m.boxes(), "t_end": t_end}
+    for f in TRANSPORTED:
+        write(os.path.join(case_dir, "0.orig", f), field_file(
+            scene, h, "volScalarField", f, "[0 0 0 0 0 0 0]", "uniform 0",
+            [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + fb))
+    if pool(scene):
+        nx, nw, na = m.pool_cells()
+        return {"scene": scene, "h": h, "max_co": max_co, "max_dt": max_dt,
+                "cells_estimate": nx * (nw + na), "n_bodies": 0, "t_end": t_end,
+                "floor_width": POOL_WIDTH, "depth": POOL_DEPTH[scene], "tank_height": m.tank[1],
+                "cells_across_depth": nw, "cells_across_floor": nx, "cells_in_air": na}
+    info = {"scene": scene, "h": h, "h_body": h / 4, "max_co": max_co, "max_dt": max_dt,
+            "cells_estimate": m.cells_estimate(), "n_bodies": nbody, "refine_boxes": m.boxes(),
+            "t_end": t_end}
     return info
 
 
@@ -914,11 +1002,16 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("case_dir")
     ap.add_argument("--scene", choices=sorted(SCENES), required=True)
-    ap.add_argument("--mesh", default="coarse", choices=MESH_NAMES)
+    ap.add_argument("--mesh", default="coarse", help="coarse, medium, fine, smoke (pool: n<N>)")
     ap.add_argument("--t-end", type=float, default=None)
     ap.add_argument("--max-co", type=float, default=0.5)
+    ap.add_argument("--max-dt", type=float, default=MAX_DT)
     a = ap.parse_args(argv)
-    info = write_case(a.case_dir, a.scene, MESHES[kind(a.scene)][a.mesh], a.t_end, a.max_co)
+    try:
+        h = mesh_spacing(a.scene, a.mesh)
+    except ValueError as e:
+        ap.error(str(e))
+    info = write_case(a.case_dir, a.scene, h, a.t_end, a.max_co, a.max_dt)
     import json
     info["mesh"] = a.mesh
     with open(os.path.join(a.case_dir, "case_info.json"), "w") as f:

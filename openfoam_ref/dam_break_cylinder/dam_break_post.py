@@ -45,6 +45,10 @@ The open-top PySPH dam break (scene "pysph", the same extraction) has the band
   left_height     = water height on the left wall: the highest alpha = 0.5 crossing (linear
                     between cell centres) up the first column of cells next to the wall; the
                     SPH twin is the largest y of the fluid within 2h of the wall, plus dx/2.
+The heated pool (scenes "pool", "film" of case heat_pool; extract_pool) has, at every field
+write (every 0.01 s), heat_content and t_mean as above and
+  q_walls         = the heat flow through the floor into the water (W/m), the q_b of the floor
+and the heat balance of heat_content against int q_walls dt.
 """
 import argparse
 import csv
@@ -341,6 +345,32 @@ def heat_balance(steps, nbody, t0=0.0, key="heat_content"):
     return gained, trap, rect
 
 
+def route_balances(case_dir, nbody, ref_route):
+    """Heat balances of the cross-check temperature routes (all but ref_route) of a run."""
+    routes = {}
+    for route, label in (("M", "thetaM: theta with the mixture mass flux rhoPhi, D = rho_w kappa "
+                               "everywhere (the air has rho_a c_p and conducts)"),
+                         ("A", "alphaTheta: e = alpha theta, mixture flux phi, phase mode"),
+                         ("B", "theta: water flux alphaPhi0.water, phase mode")):
+        if route == ref_route:
+            continue
+        try:
+            rs = step_series(case_dir, nbody, route)
+        except (OSError, IndexError, KeyError):
+            rs = []
+        if rs:
+            g, tq, _ = heat_balance(rs, nbody)
+            routes[route] = {"what": label, "heat_gained_J_per_m": g, "heat_in_J_per_m": tq,
+                             "heat_balance_error": (g - tq) / tq if tq else None}
+            if route == "M":
+                g2, tq2, _ = heat_balance(rs, nbody, key="heat_total")
+                routes[route]["heat_balance_error_total"] = (g2 - tq2) / tq2 if tq2 else None
+                routes[route]["heat_air_phase_max_fraction"] = max(
+                    (r["heat_air_phase"] / r["heat_total"] for r in rs
+                     if r["heat_total"] > 0.01 * max(1e-30, rs[-1]["heat_total"])), default=0.0)
+    return routes
+
+
 def write_csv(path, cols, rows, fmt="%.8g"):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
@@ -370,6 +400,19 @@ def front_at_t_stars(rows, t_stars, key="front_x", tkey="t_star"):
                 fr["%.1f" % ts] = r0[key] + w * (r1[key] - r0[key])
                 break
     return fr
+
+
+# metrics.json "temperature": the reference route of a run
+TEMPERATURE = {
+    "water": "scalarTransport of theta = (T-300)/700 carried by the water mass only: "
+             "d((rho_w - rho_a) alpha theta)/dt + div((rho_w - rho_a) alphaPhi theta) "
+             "= div(D grad theta), D = (rho_w - rho_a) kappa min(1, alpha/0.99) "
+             "(floor %g of it in the air); heated-body faces Dirichlet only where "
+             "alpha > 0.99; the air holds no heat" % dbc.DAIR_FRACTION,
+    "M": "scalarTransport of theta = (T-300)/700 with the mass flux rhoPhi, "
+         "D = rho_w kappa; heated-body faces Dirichlet only where alpha > 0.99"}
+SOLVER = ("interFoam (OpenFOAM v1912), laminar, PISO 3 correctors, MULES, "
+          "maxCo = maxAlphaCo = %s")
 
 
 # The scenes without bodies or heat (extract_plain): front band, the front's cap, whether
@@ -446,9 +489,80 @@ def extract_plain(case_dir, res_dir, scene, case, mesh_name):
     return metrics
 
 
+POOL_TIMES = (0.1, 0.25, 0.5, 1.0)      # the heated pool's comparison times (s)
+POOL_STEP_ROWS = 500                    # series_steps.csv after the first write
+
+
+def extract_pool(case_dir, res_dir, scene, case, mesh_name):
+    """The heated pool (scenes "pool", "film"; the floor is heated patch 0, the water route
+    thetaW): series.csv (t, heat_content, q_walls, t_mean) at every field write (every 0.01 s;
+    time steps end there, so the values are those of the step; q_walls is empty at t = 0,
+    where the exact flux is unbounded), series_steps.csv (the same with dt at every time step
+    up to the first write, then thinned to about POOL_STEP_ROWS rows), metrics.json."""
+    os.makedirs(res_dir, exist_ok=True)
+    info = json.load(open(os.path.join(case_dir, "case_info.json")))
+    steps = step_series(case_dir, 1, "water")
+    if not steps:
+        raise SystemExit("dam_break_post: no function-object output in %s" % case_dir)
+    for r, prev in zip(steps, [{"t": 0.0}] + steps[:-1]):
+        r["q_walls"] = r["q_0"]
+        r["dt"] = r["t"] - prev["t"]
+    cols = ["t", "heat_content", "q_walls", "t_mean"]
+    step_rows = [(r["t"], [r[c] for c in cols[1:]]) for r in steps]
+    rows = [{"t": 0.0, "heat_content": 0.0, "t_mean": dbc.T_REF}]
+    for t, _ in time_dirs(case_dir):
+        if t > 0:
+            rows.append(dict(zip(cols, [t] + interp_rows(step_rows, t))))
+    write_csv(os.path.join(res_dir, "series.csv"), cols, rows)
+    k = max(1, len(steps) // POOL_STEP_ROWS)
+    first = dbc.WRITE_DT[scene] + 1e-9
+    write_csv(os.path.join(res_dir, "series_steps.csv"), cols + ["dt"],
+              [r for i, r in enumerate(steps) if r["t"] <= first or i % k == 0 or i == len(steps) - 1])
+    gained, trap, rect = heat_balance(steps, 1)
+    exe, clock, nsteps = execution_times(case_dir)
+    at_t = {}
+    for tc in POOL_TIMES:
+        hit = [r for r in rows if abs(r["t"] - tc) < 1e-9]
+        if hit:
+            at_t["%g" % tc] = {"heat_content": hit[0]["heat_content"], "q_walls": hit[0]["q_walls"],
+                               "t_mean": hit[0]["t_mean"]}
+    metrics = {
+        "case": case, "variant": scene, "mesh": mesh_name, "h": info["h"],
+        "cells": len(read_field(os.path.join(case_dir, "0/C"))),
+        "floor_width": info["floor_width"], "depth": info["depth"],
+        "tank_height": info["tank_height"], "cells_across_depth": info["cells_across_depth"],
+        "cells_across_floor": info["cells_across_floor"], "cells_in_air": info["cells_in_air"],
+        "execution_time_s": exe, "clock_time_s": clock, "time_steps": nsteps,
+        "t_end": steps[-1]["t"], "dt_max_used": max(r["dt"] for r in steps),
+        "solver": SOLVER % info["max_co"] + ", maxDeltaT = %g s" % info["max_dt"],
+        "settings": {"max_co": info["max_co"], "max_delta_t": info["max_dt"],
+                     "schemes": "Euler; limitedLinear01 for theta, vanLeer alpha, linearUpwind U; "
+                                "Gauss linear corrected Laplacians",
+                     "walls": "floor: noSlip, theta exprMixed (1 where alpha > 0.99, else "
+                              "adiabatic); top (closed): noSlip, adiabatic; sides: symmetry",
+                     "initial": "water at rest below y = depth (alpha 1), air above, theta 0, "
+                                "p_rgh 0 (hydrostatic)"},
+        "temperature_route": "water",
+        "temperature": TEMPERATURE["water"],
+        "heat_gained_J_per_m": gained,
+        "heat_in_through_floor_J_per_m": trap,
+        "heat_in_through_floor_rect_J_per_m": rect,
+        "heat_balance_error": (gained - trap) / trap if trap else None,
+        "heat_balance_error_rect": (gained - rect) / rect if rect else None,
+        "temperature_routes": route_balances(case_dir, 1, "water"),
+        "water_area_change": (steps[-1]["water_area"] - steps[0]["water_area"])
+                             / steps[0]["water_area"],
+        "at_t": at_t,
+    }
+    json.dump(metrics, open(os.path.join(res_dir, "metrics.json"), "w"), indent=1)
+    return metrics
+
+
 def extract(case_dir, res_dir, scene, case, mesh_name):
     if not dbc.heated(scene):
         return extract_plain(case_dir, res_dir, scene, case, mesh_name)
+    if dbc.pool(scene):
+        return extract_pool(case_dir, res_dir, scene, case, mesh_name)
     os.makedirs(res_dir, exist_ok=True)
     nbody = len(dbc.SCENES[scene])
     info = json.load(open(os.path.join(case_dir, "case_info.json")))
@@ -512,43 +626,15 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
     gained_tot, trap_tot, _ = heat_balance(steps, nbody, key="heat_total")
     exe, clock, nsteps = execution_times(case_dir)
     t_end = steps[-1]["t"]
-    routes = {}
-    for route, label in (("M", "thetaM: theta with the mixture mass flux rhoPhi, D = rho_w kappa "
-                               "everywhere (the air has rho_a c_p and conducts)"),
-                         ("A", "alphaTheta: e = alpha theta, mixture flux phi, phase mode"),
-                         ("B", "theta: water flux alphaPhi0.water, phase mode")):
-        if route == ref_route:
-            continue
-        try:
-            rs = step_series(case_dir, nbody, route)
-        except (OSError, IndexError, KeyError):
-            rs = []
-        if rs:
-            g, tq, _ = heat_balance(rs, nbody)
-            routes[route] = {"what": label, "heat_gained_J_per_m": g, "heat_in_J_per_m": tq,
-                             "heat_balance_error": (g - tq) / tq if tq else None}
-            if route == "M":
-                g2, tq2, _ = heat_balance(rs, nbody, key="heat_total")
-                routes[route]["heat_balance_error_total"] = (g2 - tq2) / tq2 if tq2 else None
-                routes[route]["heat_air_phase_max_fraction"] = max(
-                    (r["heat_air_phase"] / r["heat_total"] for r in rs
-                     if r["heat_total"] > 0.01 * max(1e-30, rs[-1]["heat_total"])), default=0.0)
+    routes = route_balances(case_dir, nbody, ref_route)
     metrics = {
         "case": case, "scene": scene, "mesh": mesh_name, "h": info.get("h"),
         "h_body": info.get("h_body"), "cells": m.n,
         "execution_time_s": exe, "clock_time_s": clock, "time_steps": nsteps,
         "t_end": t_end, "t_star_end": dbc.tstar_of_t(t_end),
-        "solver": "interFoam (OpenFOAM v1912), laminar, PISO 3 correctors, MULES, "
-                  "maxCo = maxAlphaCo = %s" % info.get("max_co", 0.5),
+        "solver": SOLVER % info.get("max_co", 0.5),
         "temperature_route": ref_route,
-        "temperature": ("scalarTransport of theta = (T-300)/700 carried by the water mass only: "
-                        "d((rho_w - rho_a) alpha theta)/dt + div((rho_w - rho_a) alphaPhi theta) "
-                        "= div(D grad theta), D = (rho_w - rho_a) kappa min(1, alpha/0.99) "
-                        "(floor %g of it in the air); heated-body faces Dirichlet only where "
-                        "alpha > 0.99; the air holds no heat" % dbc.DAIR_FRACTION
-                        if ref_route == "water" else
-                        "scalarTransport of theta = (T-300)/700 with the mass flux rhoPhi, "
-                        "D = rho_w kappa; heated-body faces Dirichlet only where alpha > 0.99"),
+        "temperature": TEMPERATURE[ref_route],
         "heat_gained_J_per_m": gained,
         "heat_in_through_bodies_J_per_m": trap,
         "heat_in_through_bodies_rect_J_per_m": rect,
@@ -594,10 +680,15 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("work_dir")
     ap.add_argument("results_dir")
-    ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES))
+    ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES) + [dbc.POOL_CASE])
+    ap.add_argument("--variant", default=None, help="heat_pool: %s" % "|".join(dbc.POOL_SCENES))
     ap.add_argument("--mesh", required=True)
     a = ap.parse_args(argv)
-    m = extract(a.work_dir, a.results_dir, dbc.CASE_NAMES[a.case], a.case, a.mesh)
+    try:
+        scene = dbc.scene_of(a.case, a.variant)
+    except ValueError as e:
+        ap.error(str(e))
+    m = extract(a.work_dir, a.results_dir, scene, a.case, a.mesh)
     print(json.dumps({k: m.get(k) for k in ("cells", "execution_time_s", "heat_balance_error",
                                             "heat_air_max_fraction")}))
 

@@ -4,9 +4,12 @@
     run_dam_break.py --case dam_break_cylinder|dam_break|... --mesh coarse|medium|fine|smoke
                      [--t-end T | --t-star-end TS] [--resume] [--max-co C] [--no-vtk]
                      [--extract-only]
+    run_dam_break.py --case heat_pool --variant pool|film --mesh coarse|medium|fine|smoke|n<N>
+                     [--max-dt DT] [the options above]
 
-Scratch: $OF_WORK_ROOT/CASE-MESH/ (default openfoam_ref/work/). Results:
-$OF_RESULTS_ROOT/CASE/MESH/ (default openfoam_ref/results/).
+Scratch: $OF_WORK_ROOT/CASE-MESH/ (heat_pool: CASE-VARIANT-MESH/; default openfoam_ref/work/).
+Results: $OF_RESULTS_ROOT/CASE/MESH/ (heat_pool: CASE/VARIANT/MESH/; default
+openfoam_ref/results/). --max-dt other than the default 0.01 s appends _dt<DT> to MESH in both.
 
 The run is split into segments that end exactly at the paper's t* values (and at t_end):
 each segment restarts interFoam from the latest time directory with endTime = the next stop
@@ -88,23 +91,37 @@ def stops(scene, t_end):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES))
-    ap.add_argument("--mesh", required=True, choices=dbc.MESH_NAMES)
+    ap.add_argument("--case", required=True, choices=sorted(dbc.CASE_NAMES) + [dbc.POOL_CASE])
+    ap.add_argument("--variant", default=None, help="heat_pool: %s" % "|".join(dbc.POOL_SCENES))
+    ap.add_argument("--mesh", required=True,
+                    help="coarse, medium, fine, smoke (heat_pool also n<N>: N cells across the depth)")
     ap.add_argument("--t-end", type=float, default=None, help="simulated end time (s)")
     ap.add_argument("--t-star-end", type=float, default=None,
                     help="end time as t* (e.g. 47.63 for the calm state of the single cylinder)")
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--max-co", type=float, default=0.5)
+    ap.add_argument("--max-dt", type=float, default=dbc.MAX_DT, help="maxDeltaT (s)")
     ap.add_argument("--no-vtk", action="store_true")
     ap.add_argument("--extract-only", action="store_true")
     a = ap.parse_args(argv)
 
-    scene = dbc.CASE_NAMES[a.case]
+    try:
+        scene = dbc.scene_of(a.case, a.variant)
+        h = dbc.mesh_spacing(scene, a.mesh)
+    except ValueError as e:
+        ap.error(str(e))
+    if not a.max_dt > 0:
+        ap.error("--max-dt must be positive (got %g)" % a.max_dt)
     ref_dir = os.environ.get("OF_REF_DIR", os.path.dirname(HERE))
     work_root = os.environ.get("OF_WORK_ROOT", os.path.join(ref_dir, "work"))
     res_root = os.environ.get("OF_RESULTS_ROOT", os.path.join(ref_dir, "results"))
-    wd = os.path.join(work_root, "%s-%s" % (a.case, a.mesh))
-    rd = os.path.join(res_root, a.case, a.mesh)
+    mesh = a.mesh + ("" if a.max_dt == dbc.MAX_DT else "_dt%g" % a.max_dt)
+    if a.variant is None:
+        wd = os.path.join(work_root, "%s-%s" % (a.case, mesh))
+        rd = os.path.join(res_root, a.case, mesh)
+    else:
+        wd = os.path.join(work_root, "%s-%s-%s" % (a.case, a.variant, mesh))
+        rd = os.path.join(res_root, a.case, a.variant, mesh)
     if a.t_end is not None:
         t_end = a.t_end
     elif a.t_star_end is not None:
@@ -118,10 +135,10 @@ def main(argv=None):
             if os.path.isdir(wd):
                 shutil.rmtree(wd)
             os.makedirs(wd)
-            info = dbc.write_case(wd, scene, dbc.MESHES[dbc.kind(scene)][a.mesh], t_end, a.max_co)
-            info.update(mesh=a.mesh, case=a.case)
+            info = dbc.write_case(wd, scene, h, t_end, a.max_co, a.max_dt)
+            info.update(mesh=mesh, case=a.case)
             json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
-            log("%s %s: meshing in %s" % (a.case, a.mesh, wd))
+            log("%s %s: meshing in %s" % (a.case, mesh, wd))
             run(["sh", "./mesh.sh"], wd, "log.mesh")
             run(["setFields"], wd, "log.setFields")
             run(["postProcess", "-func", "writeCellCentres", "-time", "0"], wd, "log.writeCellCentres")
@@ -130,7 +147,7 @@ def main(argv=None):
             info = json.load(open(os.path.join(wd, "case_info.json")))
             info["t_end"] = t_end
             json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
-            log("%s %s: resuming in %s" % (a.case, a.mesh, wd))
+            log("%s %s: resuming in %s" % (a.case, mesh, wd))
         for stop in stops(scene, t_end):
             td = post.time_dirs(wd)
             latest = td[-1][0] if td else 0.0
@@ -153,7 +170,7 @@ def main(argv=None):
                 fields = "alpha.water U p p_rgh" + (" thetaW thetaM" if dbc.heated(scene) else "")
                 run(["foamToVTK", "-time", names, "-fields", "(%s)" % fields], wd, "log.foamToVTK")
     log("extracting observables into %s" % rd)
-    post.extract(wd, rd, scene, a.case, a.mesh)
+    post.extract(wd, rd, scene, a.case, mesh)
     log("done")
 
 

@@ -3,9 +3,11 @@
 # `smoke` mesh (h = 0.05 m, 0.0125 m at the obstacles) to t = 0.62 s (just past t* = 2.43, so
 # that one snapshot, its VTK and free-surface contour are written), and the plain dam break
 # (`dam_break`, a/h = 10) to its end t = 0.3 s and the open-top PySPH dam break
-# (`dam_break_pysph`, h = 0.1 m) to its end t = 1.0 s (a few seconds each), in a temporary
-# directory (the committed results are not touched). Checks the outputs, that heat enters the
-# water, that the fronts move out, the left-wall height falls and the water volume is kept.
+# (`dam_break_pysph`, h = 0.1 m) to its end t = 1.0 s (a few seconds each), and the heated
+# pool's film (`heat_pool --variant film`, 4 cells across the film, 12 cells) to t = 0.5 s, in a
+# temporary directory (the committed results are not touched). Checks the outputs, that heat
+# enters the water, that the fronts move out, the left-wall height falls and the water volume
+# is kept, and for the film the heat balance and the heat against the exact 1D answer.
 #   openfoam_ref/dam_break_cylinder/smoke.sh [--keep]
 # Exit codes: 0 pass, 1 fail, 77 OpenFOAM not installed (skipped).
 set -euo pipefail
@@ -96,4 +98,36 @@ print("dam-break smoke: %s cells %d, ExecutionTime %.1f s, %s"
 PY
     echo "dam-break smoke: $case ok in $(( $(date +%s) - start )) s"
 done
+# the heated film: 4 cells across it (coarse) are the fewest within 5 % of the exact heat for
+# t >= 0.1 s (README, "Heated pool")
+start=$(date +%s)
+if ! "$ref/run.sh" heat_pool --variant film --mesh coarse > "$tmp/heat_pool.log" 2>&1; then
+    tail -n 30 "$tmp/heat_pool.log"; echo "dam-break smoke: FAIL, heat_pool: run.sh failed"; exit 1
+fi
+ls "$OF_WORK_ROOT/heat_pool-film-coarse"/VTK/*/internal.vtu >/dev/null 2>&1 || \
+    { echo "dam-break smoke: FAIL, heat_pool: no VTK output"; exit 1; }
+python3 - "$OF_RESULTS_ROOT/heat_pool/film/coarse" "$ref/heat_pool" <<'PY'
+import csv, json, math, sys
+res = sys.argv[1]
+sys.path.insert(0, sys.argv[2])
+import table
+m = json.load(open(res + "/metrics.json"))
+rows = list(csv.DictReader(open(res + "/series.csv")))
+assert list(rows[0]) == ["t", "heat_content", "q_walls", "t_mean"], ("series.csv header", list(rows[0]))
+assert len(rows) == 51 and abs(float(rows[-1]["t"]) - 0.5) < 1e-9, ("write times", len(rows))
+assert (m["cells"], m["cells_across_depth"], m["floor_width"], m["depth"]) == (12, 4, 0.01, 0.02), m
+# the air holds no heat and the floor flux is the one applied: the balance closes
+assert abs(m["heat_balance_error_rect"]) < 1e-6, ("heat balance", m["heat_balance_error_rect"])
+worst = 0.0
+for r in rows[1:]:
+    t, q = float(r["t"]), float(r["heat_content"]) / m["floor_width"]
+    assert float(r["q_walls"]) > 0 and 300 < float(r["t_mean"]) < 1000, r
+    if t >= 0.1 - 1e-9:
+        worst = max(worst, abs(q / table.heat_exact(t, m["depth"]) - 1.0))
+assert worst < 0.05, ("heat against the exact answer", worst)
+print("dam-break smoke: heat_pool film cells %d, ExecutionTime %.1f s, largest heat error %.2f %% "
+      "(t >= 0.1 s), heat balance %+.1e" % (m["cells"], m["execution_time_s"], 100 * worst,
+                                            m["heat_balance_error_rect"]))
+PY
+echo "dam-break smoke: heat_pool ok in $(( $(date +%s) - start )) s"
 echo "dam-break smoke: PASS"
