@@ -359,9 +359,10 @@ def route_balances(case_dir, nbody, ref_route):
         except (OSError, IndexError, KeyError):
             rs = []
         if rs:
-            g, tq, _ = heat_balance(rs, nbody)
+            g, tq, tr = heat_balance(rs, nbody)
             routes[route] = {"what": label, "heat_gained_J_per_m": g, "heat_in_J_per_m": tq,
-                             "heat_balance_error": (g - tq) / tq if tq else None}
+                             "heat_balance_error": (g - tq) / tq if tq else None,
+                             "heat_balance_error_rect": (g - tr) / tr if tr else None}
             if route == "M":
                 g2, tq2, _ = heat_balance(rs, nbody, key="heat_total")
                 routes[route]["heat_balance_error_total"] = (g2 - tq2) / tq2 if tq2 else None
