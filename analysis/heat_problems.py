@@ -12,7 +12,7 @@ Problems (cases/ and openfoam_ref/ of the same names):
   thin layer (x ≪ U H²/κ): q''(x) = k ΔT/√(πκx/U), Q' = 2 k ΔT √(L U/(πκ)).
 - `heated_cylinder_potential`: a cylinder of radius R in potential flow at large Pe. A thin
   layer on a slip surface with outer speed u_e(s) obeys u_e ∂T/∂s = κ ∂²T/∂n² (Boussinesq);
-  with Φ = ∫₀ˢ u_e ds' as the streamwise variable it is 1D conduction in "time" Φ/κ... so
+  with Φ = ∫₀ˢ u_e ds' as the streamwise variable it is 1D conduction in the time Φ, so
   q''(s) = k ΔT u_e/√(πκΦ(s)), and each side takes ∫ q'' ds = 2 k ΔT √(Δφ/(πκ)), Δφ the
   velocity potential between the front and rear stagnation points. Unbounded, u_e = 2U sin θ:
   Δφ = 4UR and mean Nu = Q/(π k ΔT) = (8/π)√(Pe/2π). Between free-slip walls a distance H apart
@@ -120,7 +120,7 @@ def thin_layer_nu(pe: float, radius: float = 0.5, height: float = math.inf) -> f
 def doublet_row_surface(radius: float, height: float, n: int = 4001):
     """The zero streamline of w = U(z + (πa²/H) coth(πz/H)), U = 1, over the upper side from the
     front stagnation point to the rear: (θ, s, u_e), from a root in r of ψ(r, θ) = 0 per θ."""
-    a = height / math.pi * math.asinh(0.0) if False else height / math.pi * math.sinh(math.pi * radius / height)
+    a = height / math.pi * math.sinh(math.pi * radius / height)
     c = math.pi * a * a / height
 
     def psi(z):
@@ -153,10 +153,9 @@ def thin_layer_nu_by_quadrature(pe: float, radius: float, height: float, n: int 
     _, s, ue = doublet_row_surface(radius, height, n)
     phi = np.concatenate([[0.0], np.cumsum(0.5 * (ue[1:] + ue[:-1]) * np.diff(s))])
     kappa = 2.0 * radius / pe
-    # ∫ u_e/√Φ ds = ∫ dΦ/√Φ: integrate in Φ with the singular start handled exactly
-    side = 2.0 * math.sqrt(phi[-1])
-    side_q = np.trapz(ue[1:] / np.sqrt(phi[1:]), s[1:]) + 2.0 * math.sqrt(phi[1])
-    return 2.0 * min(side, side_q) / math.sqrt(math.pi * kappa) / math.pi if False else 2.0 * side_q / math.sqrt(math.pi * kappa) / math.pi
+    # ∫ u_e/√Φ ds over the first interval is 2√Φ₁ (u_e ∝ s there), then the trapezoidal rule
+    side = np.trapezoid(ue[1:] / np.sqrt(phi[1:]), s[1:]) + 2.0 * math.sqrt(phi[1])
+    return 2.0 * side / math.sqrt(math.pi * kappa) / math.pi
 
 
 def cylinder_setup(name: str = "heated_cylinder_potential"):

@@ -41,6 +41,7 @@ if HERE not in sys.path:
     sys.path.insert(0, HERE)
 from common import read_csv, read_json, read_series  # noqa: E402
 from convergence import cost_to_reach, gci, observed_order  # noqa: E402
+import heat_problems  # noqa: E402
 
 REPO = os.path.dirname(HERE)
 STUDIES = os.path.join(REPO, "studies")
@@ -164,6 +165,37 @@ def _shedding_metric(name):
 CYLINDER_METRICS = {m: {"read": _summary_metric(m), "at": False} for m in ("cd_mean", "nu_mean")}
 CYLINDER_METRICS.update({m: {"read": _shedding_metric(m), "at": False} for m in ("strouhal", "cl_amplitude")})
 
+# heat problems (analysis/heat_problems.py): the same metric read from an SPH run (summary.json,
+# case.toml) or an OpenFOAM result (metrics.json)
+def _is_sph(run_dir: str) -> bool:
+    return os.path.isfile(os.path.join(run_dir, "summary.json"))
+
+
+def _heat_per_area(run_dir: str, at: float) -> float:
+    """Heat taken up per unit floor area by t = at: heat_content over the floor width."""
+    width = float(_case_of(run_dir)["domain"]["width"]) if _is_sph(run_dir) else float(read_json(os.path.join(run_dir, "metrics.json"))["floor_width"])
+    return _series_at(run_dir, "heat_content", at) / width
+
+
+def _strip_heat(run_dir: str, at=None) -> float:
+    """The steady heat flow of the heated strip: SPH, q_walls averaged over the last tenth of
+    the run; OpenFOAM, metrics.json q_total."""
+    if not _is_sph(run_dir):
+        return float(read_json(os.path.join(run_dir, "metrics.json"))["q_total"])
+    s = read_series(run_dir)
+    t, q = s["t"], s["q_walls"]
+    w = t >= t[-1] - 0.1 * (t[-1] - t[0])
+    return float(np.trapezoid(q[w], t[w]) / (t[w][-1] - t[w][0]))
+
+
+def _contact(name):
+    return {"heat_per_area": {"read": _heat_per_area, "at": True, "exact": lambda d, at: heat_problems.contact_exact(name, at)}}
+
+
+def _plate(name):
+    return {"q_strip": {"read": _strip_heat, "at": False, "exact": lambda d, at: heat_problems.plate_exact(name)}}
+
+
 # scene -> the OpenFOAM twin (folder of openfoam_ref/ and its run.sh options) and its metrics:
 # read(run_dir, at) -> value; `at`: whether the metric is sampled at a time (T for the dam
 # break, t for the rest); `exact`: exact(run_dir, at) -> value where one exists.
@@ -175,13 +207,20 @@ SCENES = {
     "cylinder_re40": {"twin": ("heated_cylinder", ["--re", "40"]), "metrics": CYLINDER_METRICS},
     "cylinder_re100": {"twin": ("heated_cylinder", ["--re", "100"]), "metrics": CYLINDER_METRICS},
     "dam_break": {"twin": ("dam_break", []), "metrics": {"front_x": {"read": _front_at, "at": True}}},
+    "heat_pool": {"twin": ("heat_pool", ["--variant", "pool"]), "metrics": _contact("heat_pool")},
+    "heat_film": {"twin": ("heat_pool", ["--variant", "film"]), "metrics": _contact("heat_film")},
+    "heated_plate": {"twin": ("heated_plate", ["--u", "1", "--wall", "slip"]), "metrics": _plate("heated_plate")},
+    "heated_plate_u3": {"twin": ("heated_plate", ["--u", "3", "--wall", "slip"]), "metrics": _plate("heated_plate_u3")},
+    "heated_cylinder_potential": {"twin": ("heated_cylinder_potential", ["--pe", "300"]),
+                                  "metrics": {"nu_mean": {"read": _summary_metric("nu_mean"), "at": False, "exact": lambda d, at: heat_problems.cylinder_exact()}}},
     "dam_break_two_cylinders": {"twin": ("dam_break_two_cylinders", []), "metrics": HEATED_DAM_BREAK},
     "dam_break_cylinder_square": {"twin": ("dam_break_cylinder_square", []), "metrics": HEATED_DAM_BREAK},
 }
 
 LABELS = {"energy_ratio": "E(t)/E(0)", "cd_mean": "mean Cd", "cl_amplitude": "Cl amplitude", "strouhal": "St",
           "nu_mean": "mean Nu", "front_x": "front Z = x/a", "theta_l2": "θ relative L2 error",
-          "t_mean": "mean water temperature − 300 K", "q_0": "heat flow q_0", "q_1": "heat flow q_1"}
+          "t_mean": "mean water temperature − 300 K", "q_0": "heat flow q_0", "q_1": "heat flow q_1",
+          "heat_per_area": "heat per floor area (J/m²)", "q_strip": "strip heat flow Q' (W/m)"}
 
 # --------------------------------------------------------------------------------------------
 # the study file
