@@ -287,7 +287,8 @@ pub struct Numerics {
     #[serde(default)]
     pub heat_laplacian: HeatLaplacian,
     /// What a shifted particle's temperature does (module `scheme::shifting`): `carried`
-    /// (kept, the paper's scheme) or `corrected` (δ⁺-SPH's Taylor correction T_i + δr_i·∇T_i).
+    /// (kept, the paper's scheme), `corrected` (δ⁺-SPH's Taylor correction T_i + δr_i·∇T_i) or
+    /// `isothermal` (kept, the shift moving the particle along its isotherm only).
     #[serde(default, skip_serializing_if = "ShiftedTemperature::is_carried")]
     pub shifting_temperature: ShiftedTemperature,
     /// Fixed time step (optional); it must satisfy every stability limit.
@@ -301,6 +302,7 @@ pub enum ShiftedTemperature {
     #[default]
     Carried,
     Corrected,
+    Isothermal,
 }
 
 impl ShiftedTemperature {

@@ -16,6 +16,7 @@ pub const SHIPPED: &[(&str, &str)] = &[
     ("heat_slab", include_str!("../cases/heat_slab.toml")),
     ("heated_cylinder_potential", include_str!("../cases/heated_cylinder_potential.toml")),
     ("heated_plate", include_str!("../cases/heated_plate.toml")),
+    ("heated_plate_noslip", include_str!("../cases/heated_plate_noslip.toml")),
     ("heated_plate_u3", include_str!("../cases/heated_plate_u3.toml")),
     ("hydrostatic", include_str!("../cases/hydrostatic.toml")),
     ("poiseuille", include_str!("../cases/poiseuille.toml")),

@@ -6,6 +6,7 @@
 //! Time-step limits (SPEC §1): acoustic `cfl h/(c0 + U_max)`, viscous `0.125 h²/ν`,
 //! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ`.
 
+use crate::case::ShiftedTemperature;
 use crate::scene::Scene;
 use crate::scheme::{shifting, Scheme};
 use rayon::prelude::*;
@@ -168,8 +169,9 @@ impl Integrator {
 
     /// Eq. 12 with the free-surface treatment and the wall guard (module `shifting`); with
     /// `numerics.shifting_temperature = "corrected"` the temperature follows the shift to first
-    /// order, T_i + δr_i·∇T_i within the neighbours' range (∇T from the midpoint evaluation, as
-    /// the shift; `shifting::corrected_temperature`).
+    /// order, T_i + δr_i·∇T_i within the neighbours' range (`shifting::corrected_temperature`);
+    /// with `"isothermal"` the shift loses its component along ∇T
+    /// (`shifting::along_isotherms`). ∇T is from the midpoint evaluation, as the shift.
     fn shift(&self, s: &mut Scene, sc: &Scheme) {
         let h = s.kernel.h;
         let scale = shifting::coefficient(s.case.numerics.shifting_cfl, self.u_max / s.eos.c0, h, sc.shift_limit);
@@ -189,13 +191,19 @@ impl Integrator {
             d
         };
         let f = &mut s.fluid;
-        match (&mut f.temperature, sc.shift_corrects_temperature) {
-            (Some(t), true) => f.x.par_iter_mut().zip(f.y.par_iter_mut()).zip(t.par_iter_mut()).enumerate().for_each(|(i, ((x, y), t))| {
+        let g_ref = sc.isotherm_gradient;
+        match (&mut f.temperature, sc.shift_temperature) {
+            (Some(t), Some(ShiftedTemperature::Corrected)) => f.x.par_iter_mut().zip(f.y.par_iter_mut()).zip(t.par_iter_mut()).enumerate().for_each(|(i, ((x, y), t))| {
                 let d = displacement(i, *x, *y);
                 *x += d[0];
                 *y += d[1];
                 let r = &rates[i];
                 *t = shifting::corrected_temperature(*t, d, r.grad_t, r.t_range);
+            }),
+            (Some(_), Some(ShiftedTemperature::Isothermal)) => f.x.par_iter_mut().zip(f.y.par_iter_mut()).enumerate().for_each(|(i, (x, y))| {
+                let d = shifting::along_isotherms(displacement(i, *x, *y), rates[i].grad_t, g_ref);
+                *x += d[0];
+                *y += d[1];
             }),
             _ => f.x.par_iter_mut().zip(f.y.par_iter_mut()).enumerate().for_each(|(i, (x, y))| {
                 let d = displacement(i, *x, *y);

@@ -363,7 +363,11 @@ fn heated_strip_errors_name_the_key() {
         (good.replace(strip, "side = \"left\"\nfrom = 0.2\nto = 1.2"), "domain.heated_strip[0].side", "has no wall"),
         (good.replace(strip, "side = \"bottom\"\nfrom = 1.2\nto = 0.2"), "domain.heated_strip[0]", "0 ≤ from < to ≤ 1.5"),
         (good.replace(strip, "side = \"bottom\"\nfrom = 0.2\nto = 1.6"), "domain.heated_strip[0]", "the wall's length"),
-        (good.replace("temperature = 1000.0\n\n[[fluid]]", "temperature = 1000.0\n\n[[domain.heated_strip]]\nside = \"bottom\"\nfrom = 1.0\nto = 1.4\ntemperature = 900.0\n\n[[fluid]]"), "domain.heated_strip[1]", "overlaps domain.heated_strip[0]"),
+        (
+            good.replace("temperature = 1000.0\n\n[[fluid]]", "temperature = 1000.0\n\n[[domain.heated_strip]]\nside = \"bottom\"\nfrom = 1.0\nto = 1.4\ntemperature = 900.0\n\n[[fluid]]"),
+            "domain.heated_strip[1]",
+            "overlaps domain.heated_strip[0]",
+        ),
         (good.replace("wall_condition = \"free_slip\"", "wall_condition = \"free_slip\"\nwall_temperature = { bottom = 400.0 }"), "domain.heated_strip[0].side", "give either, not both"),
         (good.replace("to = 1.2\ntemperature = 1000.0", "to = 1.2\ntemperature = -5.0"), "domain.heated_strip[0].temperature", "above 0 K"),
         (good.replace(strip, &format!("{strip}\nwidth = 0.1")), "domain.heated_strip", "unknown field `width`"),

@@ -292,7 +292,8 @@ fn shifting_limit_values() {
 /// shifted position, T_old + ∇T·d, to round-off — the renormalised gradient is exact for a
 /// linear field (inside the block, where the shifted position lies among the neighbours; at
 /// its edges the value is bounded); carried (the default), it keeps T_old, an error of ∇T·d.
-/// At a step of 700 K the corrected values stay within the step's range.
+/// At a step of 700 K the corrected values stay within the step's range. With `"isothermal"`
+/// the temperature is carried and the shift loses its component along ∇T.
 #[test]
 fn shifted_temperature_follows_a_linear_field_when_corrected() {
     let text = |mode: &str| {
@@ -381,5 +382,29 @@ interval = 1.0
         if !corrected {
             assert!(largest_shift_error > 1e-3, "the jitter must make shifts that matter: {largest_shift_error:e}");
         }
+    } // "isothermal": the same shift less its component along ∇T = (50, 20) (the case's span is
+      // 0, so the weight is 1): the carried temperature is the field at the new position, and the
+      // tangential part of the shift is the carried run's
+    let (sc_, x0, y0, _, dt) = one_step("carried", 7, &lin);
+    let (si, _, _, ti0, _) = one_step("isothermal", 7, &lin);
+    let n = [50.0 / 2900f64.sqrt(), 20.0 / 2900f64.sqrt()];
+    let (mut worst_t, mut worst_d, mut moved) = (0.0f64, 0.0f64, 0.0f64);
+    let h = si.kernel.h;
+    for i in 0..si.fluid.len() {
+        let depth = (x0[i] - 0.25).min(0.75 - x0[i]).min(y0[i] - 0.25).min(0.75 - y0[i]);
+        if depth < 2.0 * h {
+            continue;
+        }
+        let dc = [sc_.fluid.x[i] - x0[i] - 1.4 * dt, sc_.fluid.y[i] - y0[i]];
+        let di = [si.fluid.x[i] - x0[i] - 1.4 * dt, si.fluid.y[i] - y0[i]];
+        let dn = dc[0] * n[0] + dc[1] * n[1];
+        worst_d = worst_d.max((di[0] - (dc[0] - dn * n[0])).abs().max((di[1] - (dc[1] - dn * n[1])).abs()));
+        worst_t = worst_t.max((si.fluid.temperature.as_ref().unwrap()[i] - lin(si.fluid.x[i] - 1.4 * dt, si.fluid.y[i])).abs());
+        assert_eq!(si.fluid.temperature.as_ref().unwrap()[i], ti0[i], "isothermal: the temperature is carried");
+        moved = moved.max(di[0].hypot(di[1]));
     }
+    eprintln!("isothermal: largest |T − T(x + d)| {worst_t:.3e} K, shift against the carried one's tangential part {worst_d:.3e}, largest shift {:.3e} Δx", moved / si.dx);
+    assert!(worst_t < 1e-9, "isothermal: {worst_t:e} K");
+    assert!(worst_d < 1e-12 * si.dx, "isothermal shift: {worst_d:e}");
+    assert!(moved > 1e-3 * si.dx, "the particles must still be shifted: {moved:e}");
 }

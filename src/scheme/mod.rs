@@ -163,8 +163,11 @@ pub struct Scheme {
     inv_w_dx: f64,
     /// Upper bound of the shift coefficient (`shifting::coefficient_limit`).
     pub shift_limit: f64,
-    /// Shifted particles' temperatures are corrected by δr·∇T (`Rates::grad_t` is summed).
-    pub shift_corrects_temperature: bool,
+    /// What a shift does with the temperature (`numerics.shifting_temperature`); `None` when
+    /// shifting or heat is off or the temperature is carried (then `Rates::grad_t` is not summed).
+    pub shift_temperature: Option<crate::case::ShiftedTemperature>,
+    /// τ/h of `shifting::along_isotherms`: `ISOTHERM_SPAN` of the case's temperature span over h.
+    pub isotherm_gradient: f64,
     /// 1/Γ0, tolerance and 1/τ of the volume relaxation (module `continuity`).
     inv_gamma0: f64,
     volume_tolerance: f64,
@@ -224,7 +227,11 @@ impl Scheme {
             alpha: c.numerics.alpha,
             inv_w_dx: 1.0 / scene.kernel.w(scene.dx),
             shift_limit: if p.shifting { shifting::coefficient_limit(&scene.kernel, scene.dx) } else { f64::INFINITY },
-            shift_corrects_temperature: p.shifting && p.heat && c.numerics.shifting_temperature == crate::case::ShiftedTemperature::Corrected,
+            shift_temperature: (p.shifting && p.heat && c.numerics.shifting_temperature != crate::case::ShiftedTemperature::Carried).then_some(c.numerics.shifting_temperature),
+            isotherm_gradient: {
+                let (lo, hi) = crate::diagnostics::temperature_bounds(c);
+                shifting::ISOTHERM_SPAN * (hi - lo) / scene.kernel.h
+            },
             inv_gamma0: 1.0 / scene.kernel.lattice_sum(scene.dx),
             volume_tolerance: c.numerics.volume_tolerance,
             inv_tau_volume: scene.eos.c0 / (c.numerics.volume_relaxation_time * scene.kernel.h),
@@ -591,7 +598,7 @@ impl Scheme {
         let spacing = wl.spacing;
         let geo = &self.geo;
         let lap_on = self.heat_normalised;
-        let grad_t_on = SHIFT && HEAT && self.shift_corrects_temperature;
+        let grad_t_on = SHIFT && HEAT && self.shift_temperature.is_some();
         self.rates.par_iter_mut().enumerate().for_each(|(i, out)| {
             let (xi, yi, rhoi, pi) = (f.x[i], f.y[i], f.rho[i], f.p[i]);
             let ui = [f.vx[i], f.vy[i]];

@@ -128,6 +128,27 @@ pub fn corrected_temperature(t: f64, d: [f64; 2], grad: [f64; 2], range: [f64; 2
     (t + d[0] * grad[0] + d[1] * grad[1]).max(range[0]).min(range[1])
 }
 
+/// Share of the case's temperature span (`diagnostics::temperature_bounds`) over a smoothing
+/// length below which a gradient leaves the shift alone (`along_isotherms`).
+pub const ISOTHERM_SPAN: f64 = 1e-3;
+
+/// The shift `d` moved onto the particle's isotherm (`numerics.shifting_temperature =
+/// "isothermal"`): its component along `grad` = ∇T removed with the weight |∇T|²/(|∇T|² + g²),
+/// `g_ref` = `ISOTHERM_SPAN` ΔT_span/h. A carried temperature is then right at the new
+/// position to first order (d·∇T = 0: no mixing across a thermal layer, no heat made or lost,
+/// no bound crossed); the particles are still regularised along the isotherms, and fully where
+/// the temperature varies by less than a thousandth of the span over h. The free surface's
+/// treatment is the same idea for its normal (Lind et al. 2012).
+#[inline(always)]
+pub fn along_isotherms(d: [f64; 2], grad: [f64; 2], g_ref: f64) -> [f64; 2] {
+    let g2 = grad[0] * grad[0] + grad[1] * grad[1];
+    if g2 == 0.0 {
+        return d;
+    }
+    let c = (d[0] * grad[0] + d[1] * grad[1]) / (g2 + g_ref * g_ref);
+    [d[0] - c * grad[0], d[1] - c * grad[1]]
+}
+
 /// The shift `d` without its component into the wall of inward normal `n` (towards the fluid).
 #[inline(always)]
 pub fn guard_wall(d: [f64; 2], n: [f64; 2]) -> [f64; 2] {
