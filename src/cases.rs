@@ -13,6 +13,7 @@ pub const SHIPPED: &[(&str, &str)] = &[
     ("heat_disk", include_str!("../cases/heat_disk.toml")),
     ("heat_film", include_str!("../cases/heat_film.toml")),
     ("heat_pool", include_str!("../cases/heat_pool.toml")),
+    ("heat_strip_surge", include_str!("../cases/heat_strip_surge.toml")),
     ("heat_slab", include_str!("../cases/heat_slab.toml")),
     ("heated_cylinder_potential", include_str!("../cases/heated_cylinder_potential.toml")),
     ("heated_plate", include_str!("../cases/heated_plate.toml")),
