@@ -188,6 +188,11 @@ def _strip_heat(run_dir: str, at=None) -> float:
     return float(np.trapezoid(q[w], t[w]) / (t[w][-1] - t[w][0]))
 
 
+def _at_t(column: str, offset: float = 0.0):
+    """A series.csv column (SPH and OpenFOAM alike) interpolated at t, less `offset`."""
+    return lambda run_dir, at: _series_at(run_dir, column, at) - offset
+
+
 def _contact(name):
     return {"heat_per_area": {"read": _heat_per_area, "at": True, "exact": lambda d, at: heat_problems.contact_exact(name, at)}}
 
@@ -211,6 +216,8 @@ SCENES = {
     "heat_film": {"twin": ("heat_pool", ["--variant", "film"]), "metrics": _contact("heat_film")},
     "heated_plate": {"twin": ("heated_plate", ["--u", "1", "--wall", "slip"]), "metrics": _plate("heated_plate")},
     "heated_plate_u3": {"twin": ("heated_plate", ["--u", "3", "--wall", "slip"]), "metrics": _plate("heated_plate_u3")},
+    "heat_strip_surge": {"twin": ("heat_strip_surge", []),
+                         "metrics": {"t_mean_rise": {"read": _at_t("t_mean", 300.0), "at": True}, "q_walls": {"read": _at_t("q_walls"), "at": True}}},
     "heated_cylinder_potential": {"twin": ("heated_cylinder_potential", ["--pe", "300"]),
                                   "metrics": {"nu_mean": {"read": _summary_metric("nu_mean"), "at": False, "exact": lambda d, at: heat_problems.cylinder_exact()}}},
     "dam_break_two_cylinders": {"twin": ("dam_break_two_cylinders", []), "metrics": HEATED_DAM_BREAK},
@@ -220,7 +227,8 @@ SCENES = {
 LABELS = {"energy_ratio": "E(t)/E(0)", "cd_mean": "mean Cd", "cl_amplitude": "Cl amplitude", "strouhal": "St",
           "nu_mean": "mean Nu", "front_x": "front Z = x/a", "theta_l2": "θ relative L2 error",
           "t_mean": "mean water temperature − 300 K", "q_0": "heat flow q_0", "q_1": "heat flow q_1",
-          "heat_per_area": "heat per floor area (J/m²)", "q_strip": "strip heat flow Q' (W/m)"}
+          "heat_per_area": "heat per floor area (J/m²)", "q_strip": "strip heat flow Q' (W/m)",
+          "q_walls": "heat flow of the hot walls (W/m)", "t_mean_rise": "mean water temperature − 300 K"}
 
 # --------------------------------------------------------------------------------------------
 # the study file

@@ -179,17 +179,17 @@ impl Integrator {
         let fs_on = sc.terms.free_surface;
         let guard = shifting::WALL_GUARD * s.dx;
         let (dom, bodies) = (&s.case.domain, &s.bodies);
-        let displacement = |i: usize, x: f64, y: f64| {
+        // the shift and, within the guard's reach, the normal of the wall it was guarded from
+        let guarded = |i: usize, x: f64, y: f64| {
             let g = &geo[i];
             let isolated = g.gamma < shifting::ISOLATED_KERNEL_SUM;
-            let mut d = shifting::displacement(rates[i].shift, scale, fs_on && fsr[i], isolated, g.normal);
-            if let Some((dist, n)) = crate::scene::nearest_wall(dom, bodies, [x, y]) {
-                if dist < guard {
-                    d = shifting::guard_wall(d, n);
-                }
+            let d = shifting::displacement(rates[i].shift, scale, fs_on && fsr[i], isolated, g.normal);
+            match crate::scene::nearest_wall(dom, bodies, [x, y]) {
+                Some((dist, n)) if dist < guard => (shifting::guard_wall(d, n), Some(n)),
+                _ => (d, None),
             }
-            d
         };
+        let displacement = |i: usize, x: f64, y: f64| guarded(i, x, y).0;
         let f = &mut s.fluid;
         let g_ref = sc.isotherm_gradient;
         match (&mut f.temperature, sc.shift_temperature) {
@@ -201,7 +201,8 @@ impl Integrator {
                 *t = shifting::corrected_temperature(*t, d, r.grad_t, r.t_range);
             }),
             (Some(_), Some(ShiftedTemperature::Isothermal)) => f.x.par_iter_mut().zip(f.y.par_iter_mut()).enumerate().for_each(|(i, (x, y))| {
-                let d = shifting::along_isotherms(displacement(i, *x, *y), rates[i].grad_t, g_ref);
+                let (d, wall) = guarded(i, *x, *y);
+                let d = shifting::along_isotherms(d, rates[i].grad_t, g_ref, wall);
                 *x += d[0];
                 *y += d[1];
             }),

@@ -408,3 +408,22 @@ interval = 1.0
     assert!(worst_d < 1e-12 * si.dx, "isothermal shift: {worst_d:e}");
     assert!(moved > 1e-3 * si.dx, "the particles must still be shifted: {moved:e}");
 }
+
+/// `shifting::along_isotherms`, the function the isothermal shift calls: the component along
+/// ∇T goes with the weight |∇T|²/(|∇T|² + g²); next to a wall the shift keeps its normal part
+/// (the push off the wall), and only that.
+#[test]
+fn isothermal_shift_keeps_the_push_off_a_wall() {
+    let d = [0.3, 0.5];
+    let grad = [0.0, 100.0];
+    let close = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs() < 1e-15 && (a[1] - b[1]).abs() < 1e-15;
+    assert!(close(shifting::along_isotherms(d, grad, 0.0, None), [0.3, 0.0]));
+    // g = |∇T|: half the component along ∇T goes
+    assert!(close(shifting::along_isotherms(d, grad, 100.0, None), [0.3, 0.25]));
+    // a wall below (normal +y, along ∇T): the push off it stays
+    assert!(close(shifting::along_isotherms(d, grad, 0.0, Some([0.0, 1.0])), d));
+    // a wall to the left (normal +x, across ∇T): the component along ∇T still goes
+    assert!(close(shifting::along_isotherms(d, grad, 0.0, Some([1.0, 0.0])), [0.3, 0.0]));
+    // no gradient, no change
+    assert!(close(shifting::along_isotherms(d, [0.0, 0.0], 1.0, None), d));
+}

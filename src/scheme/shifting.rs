@@ -138,15 +138,23 @@ pub const ISOTHERM_SPAN: f64 = 1e-3;
 /// position to first order (d·∇T = 0: no mixing across a thermal layer, no heat made or lost,
 /// no bound crossed); the particles are still regularised along the isotherms, and fully where
 /// the temperature varies by less than a thousandth of the span over h. The free surface's
-/// treatment is the same idea for its normal (Lind et al. 2012).
+/// treatment is the same idea for its normal (Lind et al. 2012). Within the wall guard's reach
+/// (`wall` = the wall's inward normal) the shift's normal part is kept as `d` had it (after the
+/// guard: away from the wall or none): without that push off the walls particles entered the
+/// heated dam breaks' bodies and floor (docs/method.md, "Shifting").
 #[inline(always)]
-pub fn along_isotherms(d: [f64; 2], grad: [f64; 2], g_ref: f64) -> [f64; 2] {
+pub fn along_isotherms(d: [f64; 2], grad: [f64; 2], g_ref: f64, wall: Option<[f64; 2]>) -> [f64; 2] {
     let g2 = grad[0] * grad[0] + grad[1] * grad[1];
     if g2 == 0.0 {
         return d;
     }
     let c = (d[0] * grad[0] + d[1] * grad[1]) / (g2 + g_ref * g_ref);
-    [d[0] - c * grad[0], d[1] - c * grad[1]]
+    let mut out = [d[0] - c * grad[0], d[1] - c * grad[1]];
+    if let Some(n) = wall {
+        let dn = (d[0] - out[0]) * n[0] + (d[1] - out[1]) * n[1];
+        out = [out[0] + dn * n[0], out[1] + dn * n[1]];
+    }
+    out
 }
 
 /// The shift `d` without its component into the wall of inward normal `n` (towards the fluid).
