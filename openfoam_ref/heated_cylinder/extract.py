@@ -151,25 +151,30 @@ def shedding_window(ts, cl, t_min):
                 periods=[p["period"] for p in chosen], amplitudes=[p["amp"] for p in chosen])
 
 
-def read_wall_samples(work):
-    """{time: [(theta_deg, nu), ...]} from the surfaces samples of grad(T)."""
+def read_raw(path):
+    """Rows of numbers of a `surfaces` sample in raw format (x y z and the field's components)."""
+    with open(path) as fh:
+        return [[float(v) for v in line.split()] for line in fh
+                if line.strip() and not line.startswith("#")]
+
+
+def read_wall_samples(work, centre=(0.0, 0.0), delta_t=T_WALL - T_INF):
+    """{time: [(theta_deg, nu), ...]} from the surfaces samples of grad(T) on a cylinder of
+    diameter D with its axis at `centre`, Nu = D n.grad(T) / delta_t."""
     out = {}
     for t, d in _time_dirs(os.path.join(work, "postProcessing", "wallSample")):
         path = os.path.join(d, "gradT_cylinder.raw")
         if not os.path.exists(path):
             continue
         pts = []
-        with open(path) as fh:
-            for line in fh:
-                if line.startswith("#") or not line.strip():
-                    continue
-                x, y, _z, gx, gy, _gz = (float(v) for v in line.split()[:6])
-                r = math.hypot(x, y)
-                # normal out of the fluid (into the body): -(x, y)/r; n.grad(T) = snGrad(T)
-                sn = -(gx * x + gy * y) / r
-                nu = D * sn / (T_WALL - T_INF)
-                theta = math.degrees(math.atan2(y, -x)) % 360.0
-                pts.append((theta, nu))
+        for x, y, _z, gx, gy, _gz in (row[:6] for row in read_raw(path)):
+            x, y = x - centre[0], y - centre[1]
+            r = math.hypot(x, y)
+            # normal out of the fluid (into the body): -(x, y)/r; n.grad(T) = snGrad(T)
+            sn = -(gx * x + gy * y) / r
+            nu = D * sn / delta_t
+            theta = math.degrees(math.atan2(y, -x)) % 360.0
+            pts.append((theta, nu))
         pts.sort()
         out[t] = pts
     return out
@@ -215,9 +220,14 @@ def application(work):
     return "pimpleFoam"
 
 
-def execution_times(work):
+def execution_times(work, app=None):
+    """Sums of the last ExecutionTime and ClockTime of the logs log.<app>.* (app: the
+    controlDict's application by default); for a solver that prints none (scalarTransportFoam)
+    the sums over the restarts of the last cpuTime and clockTime of the timeInfo function
+    object (postProcessing/timeInfo/<t0>/timeInfo.dat), when there is one."""
     cpu = clock = 0.0
-    for log in sorted(glob.glob(os.path.join(work, "log.%s.*" % application(work)))):
+    found = False
+    for log in sorted(glob.glob(os.path.join(work, "log.%s.*" % (app or application(work))))):
         last = None
         with open(log) as fh:
             for line in fh:
@@ -226,8 +236,16 @@ def execution_times(work):
         if last:
             m = re.match(r"ExecutionTime = ([0-9.eE+-]+) s\s+ClockTime = ([0-9.eE+-]+) s", last)
             if m:
+                found = True
                 cpu += float(m.group(1))
                 clock += float(m.group(2))
+    if not found and app is None:
+        for _t0, d in _time_dirs(os.path.join(work, "postProcessing", "timeInfo")):
+            rows = [ln.split() for ln in open(os.path.join(d, "timeInfo.dat"))
+                    if ln.strip() and not ln.startswith("#")]
+            if rows:
+                cpu += float(rows[-1][1])
+                clock += float(rows[-1][2])
     return cpu, clock
 
 

@@ -1,16 +1,19 @@
 #!/usr/bin/env python3
-"""Write system/blockMeshDict for the heated cylinder in a channel (SPEC §2.1).
+"""Write system/blockMeshDict for a cylinder in a channel: the heated cylinder (SPEC §2.1), and
+with other parameters the heated cylinder in potential flow (heated_cylinder_potential/).
 
-Domain (non-dimensional, D = 1): x in [-6, 12], y in [-5, 5], cylinder of radius 0.5 at the
-origin, one cell thick in z (span 1, front/back `empty`).
+Domain (non-dimensional, D = 1), by default: x in [-6, 12], y in [-5, 5], cylinder of radius 0.5
+at the origin, one cell thick in z (span 1, front/back `empty`). `--x-in`, `--x-out`,
+`--y-side` (relative to the cylinder axis), `--centre` (where the axis is) and `--wall-ratio`
+(first wall cell / azimuthal cell size, default 0.3) set another channel.
 
 Topology: an O-grid of four blocks between the cylinder and a square of half-width A around it,
 and eight Cartesian blocks from the square to the rectangular boundary (a 3 x 3 block layout whose
 centre block is replaced by the O-grid).
 
 Resolution: `--n N` is the number of cells along a quarter of the cylinder (4N around it).
-Every other length scale of the mesh (first wall cell, cell size at the square, far-field cell
-sizes) is tied to N, so that a change of N by a factor r refines the mesh by r in each direction.
+Every other length scale of the mesh (first wall cell = wall ratio x azimuthal cell size, cell
+size at the square, far-field cell sizes) is tied to N, so that a change of N by a factor r refines the mesh by r in each direction.
 The standard levels are coarse N = 24, medium N = 36, fine N = 54 (ratio 1.5).
 
 Standard library only.
@@ -21,9 +24,10 @@ import sys
 
 LEVELS = {"coarse": 24, "medium": 36, "fine": 54}
 
-X_IN, X_OUT, Y_SIDE = -6.0, 12.0, 5.0
 R = 0.5          # cylinder radius
 A = 2.0          # half-width of the square around the O-grid
+# the channel of the heated cylinder (SPEC 2.1), relative to the cylinder axis
+CHANNEL = dict(x_in=-6.0, x_out=12.0, y_side=5.0, centre=(0.0, 0.0), wall_ratio=0.3)
 
 
 def geometric_cells(length, first, last):
@@ -39,18 +43,22 @@ def geometric_cells(length, first, last):
     return n, last / first
 
 
-def mesh_parameters(n_quarter):
+def mesh_parameters(n_quarter, channel=None):
+    c = dict(CHANNEL, **(channel or {}))
     f = n_quarter / 24.0                       # refinement factor relative to the coarse mesh
     h_square = 2 * A / n_quarter              # cell size along the square's sides
-    h_wall = 0.3 * (math.pi * 2 * R / (4 * n_quarter))  # first radial cell: 0.3 x azimuthal size
+    # first radial cell: wall ratio x azimuthal size (on the block diagonals; at the middle of
+    # a block side the radial line is (A - R) / (A sqrt 2 - R) = 0.64 times as long)
+    h_wall = c["wall_ratio"] * (math.pi * 2 * R / (4 * n_quarter))
     # radial edges of the O-grid run along the diagonals, from the circle to the square corners
     l_radial = A * math.sqrt(2) - R
     n_r, g_r = geometric_cells(l_radial, h_wall, h_square * math.sqrt(2) * 0.75)
-    n_up, g_up = geometric_cells(abs(X_IN) - A, h_square, 0.40 / f)
-    n_down, g_down = geometric_cells(X_OUT - A, h_square, 0.25 / f)
-    n_side, g_side = geometric_cells(Y_SIDE - A, h_square, 0.40 / f)
+    n_up, g_up = geometric_cells(abs(c["x_in"]) - A, h_square, 0.40 / f)
+    n_down, g_down = geometric_cells(c["x_out"] - A, h_square, 0.25 / f)
+    n_side, g_side = geometric_cells(c["y_side"] - A, h_square, 0.40 / f)
     return dict(n=n_quarter, n_r=n_r, g_r=g_r, n_up=n_up, g_up=g_up, n_down=n_down,
-                g_down=g_down, n_side=n_side, g_side=g_side, h_wall=h_wall, h_square=h_square)
+                g_down=g_down, n_side=n_side, g_side=g_side, h_wall=h_wall,
+                h_wall_min=h_wall * (A - R) / l_radial, h_square=h_square, channel=c)
 
 
 def cell_count(p):
@@ -62,14 +70,17 @@ def cell_count(p):
 
 def block_mesh_dict(p):
     n = p["n"]
-    X = [X_IN, -A, A, X_OUT]
-    Y = [-Y_SIDE, -A, A, Y_SIDE]
+    ch = p["channel"]
+    X = [ch["x_in"], -A, A, ch["x_out"]]
+    Y = [-ch["y_side"], -A, A, ch["y_side"]]
     c = R / math.sqrt(2)
     pts = []
     for j in range(4):
         for i in range(4):
             pts.append((X[i], Y[j]))
     pts += [(-c, -c), (c, -c), (-c, c), (c, c)]        # 16, 17, 18, 19
+    xc, yc = ch["centre"]
+    pts = [(x + xc, y + yc) for x, y in pts]
     npts = len(pts)
     z0, z1 = -0.5, 0.5
 
@@ -105,7 +116,7 @@ def block_mesh_dict(p):
 
     arcs = []
     for (a, b, ang) in ((16, 17, -90), (17, 19, 0), (19, 18, 90), (18, 16, 180)):
-        xm, ym = R * math.cos(math.radians(ang)), R * math.sin(math.radians(ang))
+        xm, ym = xc + R * math.cos(math.radians(ang)), yc + R * math.sin(math.radians(ang))
         for dz, z in ((0, z0), (npts, z1)):
             arcs.append("    arc %d %d (%.10g %.10g %g)" % (a + dz, b + dz, xm, ym, z))
 
@@ -124,8 +135,9 @@ def block_mesh_dict(p):
         "\n".join("    (%.10g %.10g %g)" % (x, y, z1) for x, y in pts)
 
     return f"""/*--------------------------------*- C++ -*----------------------------------*\\
-  blockMeshDict for the heated cylinder in a channel (SPEC 2.1)
-  generated by openfoam_ref/heated_cylinder/make_mesh.py --n {n}
+  blockMeshDict for a cylinder in a channel (openfoam_ref/heated_cylinder/make_mesh.py)
+  generated by make_mesh.py --n {n}; axis ({ch['centre'][0]:g}, {ch['centre'][1]:g}), x from {ch['x_in']:g}
+  to {ch['x_out']:g} and y within +-{ch['y_side']:g} of it, wall ratio {ch['wall_ratio']:g}
   cells: {cell_count(p)}; first wall cell {p['h_wall']:.5f} D (nominal),
   {4 * n} cells around the cylinder, {nr} radial cells in the O-grid
 \\*---------------------------------------------------------------------------*/
@@ -206,11 +218,27 @@ def main(argv=None):
     g = ap.add_mutually_exclusive_group(required=True)
     g.add_argument("--mesh", choices=sorted(LEVELS))
     g.add_argument("--n", type=int, help="cells per quarter of the cylinder")
+    ap.add_argument("--x-in", type=float, default=CHANNEL["x_in"],
+                    help="inlet, relative to the cylinder axis (default %(default)s)")
+    ap.add_argument("--x-out", type=float, default=CHANNEL["x_out"],
+                    help="outlet, relative to the cylinder axis (default %(default)s)")
+    ap.add_argument("--y-side", type=float, default=CHANNEL["y_side"],
+                    help="side walls at +- this from the axis (default %(default)s)")
+    ap.add_argument("--centre", type=float, nargs=2, default=CHANNEL["centre"],
+                    metavar=("X", "Y"), help="the cylinder axis (default 0 0)")
+    ap.add_argument("--wall-ratio", type=float, default=CHANNEL["wall_ratio"],
+                    help="first wall cell / azimuthal cell size (default %(default)s)")
     ap.add_argument("--out", default="-", help="output file (default stdout)")
     ap.add_argument("--info", action="store_true", help="print the parameters and cell count")
     a = ap.parse_args(argv)
     n = LEVELS[a.mesh] if a.mesh else a.n
-    p = mesh_parameters(n)
+    if not a.wall_ratio > 0:
+        ap.error("--wall-ratio must be positive")
+    if not (a.x_in < -A and a.x_out > A and a.y_side > A):
+        ap.error(f"the channel must enclose the O-grid square: --x-in < {-A}, --x-out > {A}, "
+                 f"--y-side > {A}")
+    p = mesh_parameters(n, dict(x_in=a.x_in, x_out=a.x_out, y_side=a.y_side,
+                                centre=tuple(a.centre), wall_ratio=a.wall_ratio))
     if a.info:
         for k, v in p.items():
             print(f"{k} = {v}")

@@ -71,13 +71,9 @@ if [ -n "$COSET" ]; then
     MAXCO="$COSET"; work="$work-co$COSET"; results="${results}_co$COSET"
 fi
 
-step() { echo "[$(date -u +%H:%M:%S)] heated_cylinder re$RE $MESH: $*"; }
-run_tool() {  # run_tool LOG cmd...
-    local log="$1"; shift
-    if ! "$@" > "$log" 2>&1; then
-        echo "run_case.sh: '$*' failed, see $log" >&2; tail -n 30 "$log" >&2; exit 1
-    fi
-}
+CASE_LABEL="heated_cylinder re$RE $MESH"
+# shellcheck source=../case_lib.sh
+. "$here/../case_lib.sh"
 
 if [ "$EXTRACT_ONLY" = 0 ]; then
   if [ "$RESUME" = 1 ] && [ -d "$work/constant/polyMesh" ]; then
@@ -86,8 +82,7 @@ if [ "$EXTRACT_ONLY" = 0 ]; then
   else
     [ "$RESUME" = 1 ] && step "nothing to resume, starting afresh"
     step "setting up $work"
-    rm -rf "$work"; mkdir -p "$work"
-    cp -r "$here/template/." "$work/"
+    fresh_case "$work" "$here/template"
     if [ "$KICK" = 1 ]; then
         # start-up kick: the cylinder rotates (omega = 1, surface speed 0.5 U) for 0 <= t <= 3,
         # ramped to rest by t = 3.5; this breaks the symmetry so that shedding saturates early.
@@ -118,9 +113,7 @@ if [ "$EXTRACT_ONLY" = 0 ]; then
            -e "s|@WRITEINTERVAL@|$WRITEINT|" -e "s|@KAPPA@|$KAPPA|" \
            -e "s|@WALLSAMPLE_START@|$WS_START|" -e "s|@WALLSAMPLE_CONTROL@|$WS_CONTROL|" \
            -e "s|@WALLSAMPLE_INTERVAL@|$WS_INTERVAL|" "$work/system/controlDict"
-    if grep -rq '@[A-Z_]*@' "$work/0" "$work/constant" "$work/system"; then
-        echo "run_case.sh: unfilled placeholder in the case" >&2; grep -rn '@[A-Z_]*@' "$work" >&2; exit 1
-    fi
+    check_filled "$work/0" "$work/constant" "$work/system"
     python3 "$here/make_mesh.py" --mesh "$MESH" --out "$work/system/blockMeshDict"
     cd "$work"
     step "blockMesh"; run_tool log.blockMesh blockMesh
@@ -133,10 +126,10 @@ if [ "$EXTRACT_ONLY" = 0 ]; then
   fi
   cd "$work"
   app=$(sed -n 's/^application *\([A-Za-z]*\);.*/\1/p' system/controlDict)
-  n=1; while [ -e "log.$app.$n" ]; do n=$((n + 1)); done
-  step "$app to t = $TEND (log: $work/log.$app.$n)"
+  log=$(next_log "$app")
+  step "$app to t = $TEND (log: $work/$log)"
   rm -f run_complete
-  run_tool "log.$app.$n" "$app"
+  run_tool "$log" "$app"
   echo "$TEND" > run_complete
   if [ "$VTK" = 1 ]; then
       step "foamToVTK (latest time, scratch only)"
