@@ -22,7 +22,7 @@ Writes into RESULTSDIR:
 
 Conventions (rho = c_p = 1, D = U = 1, span 1, T in K): Nu = D n.grad(T) / (T_w - T_inf) with n
 out of the fluid; nu_mean = its area average; q_0 = kappa * (integral of n.grad(T) over the
-surface) = pi kappa (T_w - T_inf) nu_mean, the heat flow per unit span in units of rho c_p U D K
+surface) = kappa A (T_w - T_inf) nu_mean / D (A the faces' area, pi D within 2e-4), the heat flow per unit span in units of rho c_p U D K
 (times rho c_p U D it is W/m). Thin-layer answer: Nu(theta) = D u_e / sqrt(pi kappa int_0^s u_e
 ds'), for u_e = 2 U sin(theta) mean Nu = (8/pi) sqrt(Pe/(2 pi)).
 
@@ -195,7 +195,7 @@ def main(argv=None):
         max_non_orthogonality=max_non_orthogonality(work),
         nu_mean=nu_mean, nu_mean_from_local=sum(nu for _, nu in local) / len(local),
         q_0=q_0, q_0_convention="kappa * int n.grad(T) ds over the cylinder, rho c_p = 1, T in K "
-                                "(= pi kappa (T_w - T_inf) nu_mean; times rho c_p U D: W/m)",
+                                "(= kappa A (T_w - T_inf) nu_mean / D, A the faces' area; times rho c_p U D: W/m)",
         nu_thin_layer=nu_thin, nu_thin_layer_blockage=nu_thin_blockage,
         nu_thin_layer_surface_speed=nu_thin_ue,
         nu_error_thin_layer=nu_mean / nu_thin - 1.0,
