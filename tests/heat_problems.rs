@@ -76,13 +76,12 @@ fn heated_strip_marks_its_ghosts_only() {
     let w = &scene.walls;
     let tw = w.wall_temperature.as_ref().unwrap();
     let (mut heated, mut adiabatic) = (0, 0);
-    for j in 0..w.len() {
-        let (x, y) = (w.set.x[j], w.set.y[j]);
+    for ((&x, &y), &t) in w.set.x.iter().zip(&w.set.y).zip(tw) {
         if y < 0.0 && (s.from..=s.to).contains(&x) {
-            assert_eq!(tw[j], s.temperature, "ghost at ({x}, {y}) under the strip");
+            assert_eq!(t, s.temperature, "ghost at ({x}, {y}) under the strip");
             heated += 1;
         } else {
-            assert!(tw[j].is_nan(), "ghost at ({x}, {y}) off the strip has {}", tw[j]);
+            assert!(t.is_nan(), "ghost at ({x}, {y}) off the strip has {t}");
             adiabatic += 1;
         }
     }
