@@ -38,6 +38,15 @@ fine, smoke and n<N> (any N); fields written every 0.01 s; no t*.
     pool                H = 0.2 m, to t = 1.0 s; h = 5, 2.5, 1.25 mm (N = 40, 80, 160; smoke 20)
     film                H = 0.02 m, to t = 0.5 s; N = 4, 8, 16 (coarse, medium, fine; smoke 2)
 
+Strip surge (cases/heat_strip_surge.toml, case heat_strip_surge): a shallow dam break, column
+0.4 m x 0.1 m at 300 K in a closed tank 2.0 m x 0.4 m (noSlip, adiabatic walls), whose floor
+segment STRIP (0.6 <= x <= 1.6 m, patch `strip`: the middle one of three blocks) is held at
+1000 K with the heated bodies' condition; the water route and the settings of the heated
+scenes. Uniform squares h = 10, 5, 2.5 mm (coarse, medium, fine; 10, 20, 40 cells across the
+initial depth; smoke 20 mm); fields every 0.01 s to t = 1.5 s; t* = t (no scaling).
+
+    strip_surge         the SPH `heat_strip_surge` case
+
 Mesh: Cartesian, built by OpenFOAM's own tools from a script with one resolution parameter h
 (the background spacing): blockMesh (uniform h over the tank, one cell thick, `empty` front and
 back), two levels of 2D split-hex refinement (refineMesh in x and y only) in boxes around the
@@ -131,6 +140,14 @@ for _s, _h in POOL_DEPTH.items():
     COLUMN[_s] = (POOL_WIDTH, _h)
     L_REF[_s] = _h                      # t* = t sqrt(g/H): not used by the pool
     WRITE_DT[_s] = 0.01
+# The strip surge (case heat_strip_surge, cases/heat_strip_surge.toml): a shallow dam break
+# over a heated floor strip; time is not scaled (t* = t: L_REF = G)
+SURGE = "strip_surge"
+TANK[SURGE] = (2.0, 0.4)
+COLUMN[SURGE] = (0.4, 0.1)
+L_REF[SURGE] = G
+WRITE_DT[SURGE] = 0.01
+STRIP = (0.6, 1.6)                      # the heated floor segment (patch `strip`), x in m
 MAX_DT = 0.01                           # maxDeltaT (s) of every scene
 R_CYL = 0.1
 HALF_SQ = 0.1
@@ -142,7 +159,8 @@ MESHES = {"heated": {"coarse": 1.0 / 40.0, "medium": 1.0 / 60.0, "fine": 1.0 / 8
                     "smoke": A_PLAIN / 10},
           "pysph": {"coarse": 1.0 / 33, "medium": 1.0 / 50, "fine": 1.0 / 66, "smoke": 1.0 / 10},
           "pool": {"coarse": 0.005, "medium": 0.0025, "fine": 0.00125, "smoke": 0.01},
-          "film": {"coarse": 0.02 / 4, "medium": 0.02 / 8, "fine": 0.02 / 16, "smoke": 0.02 / 2}}
+          "film": {"coarse": 0.02 / 4, "medium": 0.02 / 8, "fine": 0.02 / 16, "smoke": 0.02 / 2},
+          SURGE: {"coarse": 0.01, "medium": 0.005, "fine": 0.0025, "smoke": 0.02}}
 
 SCENES = {
     "cylinder": [("cylinder", (1.5, 0.2))],
@@ -152,26 +170,29 @@ SCENES = {
     "pysph": [],
     "pool": [],
     "film": [],
+    SURGE: [],
 }
 CASE_NAMES = {"dam_break_cylinder": "cylinder",
               "dam_break_two_cylinders": "two_cylinders",
               "dam_break_cylinder_square": "cylinder_square",
               "dam_break": "plain",
-              "dam_break_pysph": "pysph"}
+              "dam_break_pysph": "pysph",
+              "heat_strip_surge": SURGE}
 T_STARS = {"cylinder": [2.43, 4.04, 5.82, 6.79, 8.90, 47.63],
            "two_cylinders": [2.43, 4.04, 5.82, 6.79],
            "cylinder_square": [2.43, 4.04, 5.82, 6.79],
            "plain": [],                # plain: one run, field writes every 0.005 s exactly
            "pysph": [],                # pysph: one run, field writes every 0.05 s exactly
-           "pool": [], "film": []}     # heated pool: one run, field writes every 0.01 s
-T_END = {"plain": 0.3, "pysph": 1.0, "pool": 1.0, "film": 0.5}   # default end (s), where not T_STAR_END
+           "pool": [], "film": [],     # heated pool: one run, field writes every 0.01 s
+           SURGE: []}                  # strip surge: one run, field writes every 0.01 s
+T_END = {"plain": 0.3, "pysph": 1.0, "pool": 1.0, "film": 0.5, SURGE: 1.5}   # default end (s), where not T_STAR_END
 T_STAR_END = {"cylinder": 8.90, "two_cylinders": 6.79, "cylinder_square": 6.79}
 
 
 def kind(scene):
-    """"plain", "pysph" (no bodies, no heat), "pool", "film" (the heated pool) or "heated":
-    selects TANK, COLUMN, L_REF, WRITE_DT, MESHES."""
-    return scene if scene in ("plain", "pysph") + POOL_SCENES else "heated"
+    """"plain", "pysph" (no bodies, no heat), "pool", "film" (the heated pool), SURGE (the
+    strip surge) or "heated": selects TANK, COLUMN, L_REF, WRITE_DT, MESHES."""
+    return scene if scene in ("plain", "pysph", SURGE) + POOL_SCENES else "heated"
 
 
 def pool(scene):
@@ -180,12 +201,16 @@ def pool(scene):
 
 
 def heated(scene):
-    return kind(scene) == "heated" or pool(scene)
+    return kind(scene) == "heated" or pool(scene) or scene == SURGE
 
 
 def heated_patches(scene):
-    """The patches held at 1000 K: the bodies, or the pool's floor."""
-    return ["floor"] if pool(scene) else ["body%d" % b for b in range(len(SCENES[scene]))]
+    """The patches held at 1000 K: the bodies, the pool's floor or the surge's floor strip."""
+    if pool(scene):
+        return ["floor"]
+    if scene == SURGE:
+        return ["strip"]
+    return ["body%d" % b for b in range(len(SCENES[scene]))]
 
 
 def scene_of(case, variant=None):
@@ -280,17 +305,35 @@ class Mesh:
             return nx, nw + na
         return int(round(self.tank[0] / self.h)), int(round(self.tank[1] / self.h))
 
+    def x_breaks(self):
+        """x of the block boundaries: one block, or for the strip surge three blocks whose
+        middle floor is the heated strip."""
+        Lx = self.tank[0]
+        return [0.0, STRIP[0], STRIP[1], Lx] if self.scene == SURGE else [0.0, Lx]
+
     def walls(self):
-        """blockMeshDict patches of the tank (faces of the one block: (0 1 5 4) floor,
-        (1 2 6 5) right, (2 3 7 6) top, (3 0 4 7) left)."""
+        """blockMeshDict patches of the tank. Vertices: bottom row b_k = k (k = 0..nb), top row
+        t_k = 2 nb + 1 - k, the back plane + 2 (nb + 1); for one block the faces are (0 1 5 4)
+        floor, (1 2 6 5) right, (2 3 7 6) top, (3 0 4 7) left."""
+        nb = len(self.x_breaks()) - 1
+        back = 2 * (nb + 1)
+        b = lambda k: k
+        t = lambda k: 2 * nb + 1 - k
+        quad = lambda p, q: "(%d %d %d %d)" % (p, q, q + back, p + back)
+        floor = [quad(b(k), b(k + 1)) for k in range(nb)]
+        right, left = [quad(b(nb), t(nb))], [quad(t(0), b(0))]
+        top = [quad(t(k + 1), t(k)) for k in range(nb)]
+        patch = lambda name, typ, faces: "    %s { type %s; faces ( %s ); }" % (name, typ, " ".join(faces))
         if pool(self.scene):
-            return ("    floor { type wall; faces ( (0 1 5 4) ); }\n"
-                    "    walls { type wall; faces ( (2 3 7 6) ); }\n"
-                    "    sides { type symmetry; faces ( (1 2 6 5) (3 0 4 7) ); }")
+            return "\n".join([patch("floor", "wall", floor), patch("walls", "wall", top),
+                              patch("sides", "symmetry", right + left)])
         if kind(self.scene) in OPEN_TOP:
-            return ("    walls { type wall; faces ( (0 1 5 4) (1 2 6 5) (3 0 4 7) ); }\n"
-                    "    atmosphere { type patch; faces ( (2 3 7 6) ); }")
-        return "    walls { type wall; faces ( (0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7) ); }"
+            return "\n".join([patch("walls", "wall", floor + right + left),
+                              patch("atmosphere", "patch", top)])
+        if self.scene == SURGE:
+            return "\n".join([patch("walls", "wall", [floor[0], floor[2]] + right + top + left),
+                              patch("strip", "wall", [floor[1]])])
+        return patch("walls", "wall", floor + right + top + left)
 
     def boxes(self):
         """The two refinement boxes (none without obstacles)."""
@@ -315,22 +358,36 @@ class Mesh:
     def block_mesh_dict(self):
         nx, ny = self.nxy()
         Lx, Ly = self.tank
+        xs = self.x_breaks()
+        nb = len(xs) - 1
+        front = [(x, 0.0) for x in xs] + [(x, Ly) for x in reversed(xs)]
+        verts = " ".join("(%g %g 0)" % v for v in front) + "\n    " \
+            + " ".join("(%g %g %g)" % (x, y, SPAN) for x, y in front)
+        back = 2 * (nb + 1)
+        blocks, fb_faces = [], []
+        for k in range(nb):
+            b0, b1, t1, t0 = k, k + 1, 2 * nb - k, 2 * nb + 1 - k
+            nk = nx if nb == 1 else int(round((xs[k + 1] - xs[k]) / self.h))
+            blocks.append("hex (%d %d %d %d %d %d %d %d) (%d %d 1) simpleGrading (1 1 1)"
+                          % (b0, b1, t1, t0, b0 + back, b1 + back, t1 + back, t0 + back, nk, ny))
+            fb_faces += ["(%d %d %d %d)" % (b0, t0, t1, b1),
+                         "(%d %d %d %d)" % (b0 + back, b1 + back, t1 + back, t0 + back)]
         out = [header(self.scene, self.h, "dictionary", "system", "blockMeshDict")]
         out.append("""scale 1;
 vertices
 (
-    (0 0 0) (%(Lx)g 0 0) (%(Lx)g %(Ly)g 0) (0 %(Ly)g 0)
-    (0 0 %(S)g) (%(Lx)g 0 %(S)g) (%(Lx)g %(Ly)g %(S)g) (0 %(Ly)g %(S)g)
+    %(verts)s
 );
-blocks ( hex (0 1 2 3 4 5 6 7) (%(nx)d %(ny)d 1) simpleGrading (1 1 1) );
+blocks ( %(blocks)s );
 edges ();
 boundary
 (
 %(walls)s
-    frontAndBack { type empty; faces ( (0 3 2 1) (4 5 6 7) ); }
+    frontAndBack { type empty; faces ( %(fb)s ); }
 %(bodies)s);
 mergePatchPairs ();
-""" % {"Lx": Lx, "Ly": Ly, "S": SPAN, "nx": nx, "ny": ny, "walls": self.walls(),
+""" % {"verts": verts, "blocks": "\n         ".join(blocks), "fb": " ".join(fb_faces),
+       "walls": self.walls(),
        "bodies": "".join("    body%d { type wall; faces (); }\n" % b
                          for b in range(len(self.obstacles)))})
         return "".join(out)
@@ -992,6 +1049,11 @@ sigma 0;
                 "cells_estimate": nx * (nw + na), "n_bodies": 0, "t_end": t_end,
                 "floor_width": POOL_WIDTH, "depth": POOL_DEPTH[scene], "tank_height": m.tank[1],
                 "cells_across_depth": nw, "cells_across_floor": nx, "cells_in_air": na}
+    if scene == SURGE:
+        nx, ny = m.nxy()
+        return {"scene": scene, "h": h, "max_co": max_co, "max_dt": max_dt, "cells_estimate": nx * ny,
+                "n_bodies": 0, "t_end": t_end, "tank": list(TANK[SURGE]), "column": list(COLUMN[SURGE]),
+                "strip": list(STRIP), "cells_across_depth": int(round(COLUMN[SURGE][1] / h))}
     info = {"scene": scene, "h": h, "h_body": h / 4, "max_co": max_co, "max_dt": max_dt,
             "cells_estimate": m.cells_estimate(), "n_bodies": nbody, "refine_boxes": m.boxes(),
             "t_end": t_end}

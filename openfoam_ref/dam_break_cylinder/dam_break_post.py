@@ -48,7 +48,9 @@ The open-top PySPH dam break (scene "pysph", the same extraction) has the band
 The heated pool (scenes "pool", "film" of case heat_pool; extract_pool) has, at every field
 write (every 0.01 s), heat_content and t_mean as above and
   q_walls         = the heat flow through the floor into the water (W/m), the q_b of the floor
-and the heat balance of heat_content against int q_walls dt.
+and the heat balance of heat_content against int q_walls dt. The strip surge (scene
+"strip_surge", case heat_strip_surge; extract_pool) has the same, q_walls through the floor
+strip, and front_x as for the heated scenes (band FRONT_BAND, capped at the tank width 2 m).
 """
 import argparse
 import csv
@@ -491,16 +493,20 @@ def extract_plain(case_dir, res_dir, scene, case, mesh_name):
 
 
 POOL_TIMES = (0.1, 0.25, 0.5, 1.0)      # the heated pool's comparison times (s)
+SURGE_TIMES = (0.25, 0.5, 0.75, 1.0, 1.5)   # the strip surge's comparison times (s)
 POOL_STEP_ROWS = 500                    # series_steps.csv after the first write
 
 
 def extract_pool(case_dir, res_dir, scene, case, mesh_name):
-    """The heated pool (scenes "pool", "film"; the floor is heated patch 0, the water route
-    thetaW): series.csv (t, heat_content, q_walls, t_mean) at every field write (every 0.01 s;
-    time steps end there, so the values are those of the step; q_walls is empty at t = 0,
-    where the exact flux is unbounded), series_steps.csv (the same with dt at every time step
-    up to the first write, then thinned to about POOL_STEP_ROWS rows), metrics.json."""
+    """The scenes with one heated floor patch (patch 0, the water route thetaW): the heated
+    pool ("pool", "film") and the strip surge (SURGE). series.csv (t, heat_content, q_walls,
+    t_mean; the surge also t_star = t and front_x) at every field write (every 0.01 s; time
+    steps end there, so the values are those of the step; the pool's q_walls is empty at t = 0,
+    where the exact flux is unbounded; the surge's is 0: no water on the strip),
+    series_steps.csv (the same with dt at every time step up to the first write, then thinned
+    to about POOL_STEP_ROWS rows), metrics.json."""
     os.makedirs(res_dir, exist_ok=True)
+    surge = scene == dbc.SURGE
     info = json.load(open(os.path.join(case_dir, "case_info.json")))
     steps = step_series(case_dir, 1, "water")
     if not steps:
@@ -508,53 +514,81 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
     for r, prev in zip(steps, [{"t": 0.0}] + steps[:-1]):
         r["q_walls"] = r["q_0"]
         r["dt"] = r["t"] - prev["t"]
+        r["t_star"] = r["t"]
     cols = ["t", "heat_content", "q_walls", "t_mean"]
-    step_rows = [(r["t"], [r[c] for c in cols[1:]]) for r in steps]
-    rows = [{"t": 0.0, "heat_content": 0.0, "t_mean": dbc.T_REF}]
-    for t, _ in time_dirs(case_dir):
-        if t > 0:
-            rows.append(dict(zip(cols, [t] + interp_rows(step_rows, t))))
+    if surge:
+        cols = ["t", "t_star", "heat_content", "q_walls", "t_mean", "front_x"]
+        mesh = CaseMesh(case_dir)
+    vcols = [c for c in cols if c not in ("t", "t_star", "front_x")]
+    step_rows = [(r["t"], [r[c] for c in vcols]) for r in steps]
+    rows = []
+    for t, d in time_dirs(case_dir):
+        row = ({"t": 0.0, "heat_content": 0.0, "t_mean": dbc.T_REF} if t == 0
+               else dict(zip(["t"] + vcols, [t] + interp_rows(step_rows, t))))
+        if surge:
+            row["t_star"] = t
+            row.setdefault("q_walls", 0.0)
+            alpha = read_field(os.path.join(case_dir, d, "alpha.water"), mesh.n)
+            row["front_x"] = front_x(mesh, alpha, dbc.TANK[scene][0])
+        rows.append(row)
     write_csv(os.path.join(res_dir, "series.csv"), cols, rows)
     k = max(1, len(steps) // POOL_STEP_ROWS)
     first = dbc.WRITE_DT[scene] + 1e-9
-    write_csv(os.path.join(res_dir, "series_steps.csv"), cols + ["dt"],
+    write_csv(os.path.join(res_dir, "series_steps.csv"), ["t"] + vcols + ["dt"],
               [r for i, r in enumerate(steps) if r["t"] <= first or i % k == 0 or i == len(steps) - 1])
     gained, trap, rect = heat_balance(steps, 1)
     exe, clock, nsteps = execution_times(case_dir)
     at_t = {}
-    for tc in POOL_TIMES:
+    for tc in (SURGE_TIMES if surge else POOL_TIMES):
         hit = [r for r in rows if abs(r["t"] - tc) < 1e-9]
         if hit:
-            at_t["%g" % tc] = {"heat_content": hit[0]["heat_content"], "q_walls": hit[0]["q_walls"],
-                               "t_mean": hit[0]["t_mean"]}
+            at_t["%g" % tc] = dict((c, hit[0].get(c)) for c in cols[1:] if c != "t_star")
+    schemes = ("Euler; limitedLinear01 for theta, vanLeer alpha, linearUpwind U; "
+               "Gauss linear corrected Laplacians")
     metrics = {
-        "case": case, "variant": scene, "mesh": mesh_name, "h": info["h"],
+        "case": case, "mesh": mesh_name, "h": info["h"],
         "cells": len(read_field(os.path.join(case_dir, "0/C"))),
-        "floor_width": info["floor_width"], "depth": info["depth"],
-        "tank_height": info["tank_height"], "cells_across_depth": info["cells_across_depth"],
-        "cells_across_floor": info["cells_across_floor"], "cells_in_air": info["cells_in_air"],
         "execution_time_s": exe, "clock_time_s": clock, "time_steps": nsteps,
         "t_end": steps[-1]["t"], "dt_max_used": max(r["dt"] for r in steps),
         "solver": SOLVER % info["max_co"] + ", maxDeltaT = %g s" % info["max_dt"],
-        "settings": {"max_co": info["max_co"], "max_delta_t": info["max_dt"],
-                     "schemes": "Euler; limitedLinear01 for theta, vanLeer alpha, linearUpwind U; "
-                                "Gauss linear corrected Laplacians",
-                     "walls": "floor: noSlip, theta exprMixed (1 where alpha > 0.99, else "
-                              "adiabatic); top (closed): noSlip, adiabatic; sides: symmetry",
-                     "initial": "water at rest below y = depth (alpha 1), air above, theta 0, "
-                                "p_rgh 0 (hydrostatic)"},
+        "settings": {"max_co": info["max_co"], "max_delta_t": info["max_dt"], "schemes": schemes},
         "temperature_route": "water",
         "temperature": TEMPERATURE["water"],
         "heat_gained_J_per_m": gained,
-        "heat_in_through_floor_J_per_m": trap,
-        "heat_in_through_floor_rect_J_per_m": rect,
+    }
+    if surge:
+        metrics.update({
+            "scene": scene, "tank": info["tank"], "column": info["column"], "strip": info["strip"],
+            "cells_across_depth": info["cells_across_depth"],
+            "heat_in_through_strip_J_per_m": trap, "heat_in_through_strip_rect_J_per_m": rect,
+            "front": "largest x_c + (alpha_c - 0.5) dx_c over cells with alpha_c >= 0.5 and "
+                     "centre y_c <= front_band_m, at most the tank width",
+            "front_band_m": FRONT_BAND})
+        metrics["settings"].update({
+            "walls": "all noSlip, fixedFluxPressure, alpha zeroGradient; theta adiabatic except "
+                     "the floor strip %g <= x <= %g m: exprMixed (1 where alpha > 0.99, else "
+                     "adiabatic)" % tuple(info["strip"]),
+            "initial": "water column x <= %g, y <= %g m at rest (alpha 1), air elsewhere, "
+                       "theta 0, p_rgh 0" % tuple(info["column"])})
+    else:
+        metrics.update({
+            "variant": scene, "floor_width": info["floor_width"], "depth": info["depth"],
+            "tank_height": info["tank_height"], "cells_across_depth": info["cells_across_depth"],
+            "cells_across_floor": info["cells_across_floor"], "cells_in_air": info["cells_in_air"],
+            "heat_in_through_floor_J_per_m": trap, "heat_in_through_floor_rect_J_per_m": rect})
+        metrics["settings"].update({
+            "walls": "floor: noSlip, theta exprMixed (1 where alpha > 0.99, else "
+                     "adiabatic); top (closed): noSlip, adiabatic; sides: symmetry",
+            "initial": "water at rest below y = depth (alpha 1), air above, theta 0, "
+                       "p_rgh 0 (hydrostatic)"})
+    metrics.update({
         "heat_balance_error": (gained - trap) / trap if trap else None,
         "heat_balance_error_rect": (gained - rect) / rect if rect else None,
         "temperature_routes": route_balances(case_dir, 1, "water"),
         "water_area_change": (steps[-1]["water_area"] - steps[0]["water_area"])
                              / steps[0]["water_area"],
         "at_t": at_t,
-    }
+    })
     json.dump(metrics, open(os.path.join(res_dir, "metrics.json"), "w"), indent=1)
     return metrics
 
@@ -562,7 +596,7 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
 def extract(case_dir, res_dir, scene, case, mesh_name):
     if not dbc.heated(scene):
         return extract_plain(case_dir, res_dir, scene, case, mesh_name)
-    if dbc.pool(scene):
+    if dbc.pool(scene) or scene == dbc.SURGE:
         return extract_pool(case_dir, res_dir, scene, case, mesh_name)
     os.makedirs(res_dir, exist_ok=True)
     nbody = len(dbc.SCENES[scene])
