@@ -50,7 +50,9 @@ write (every 0.01 s), heat_content and t_mean as above and
   q_walls         = the heat flow through the floor into the water (W/m), the q_b of the floor
 and the heat balance of heat_content against int q_walls dt. The strip surge (scene
 "strip_surge", case heat_strip_surge; extract_pool) has the same, q_walls through the floor
-strip, and front_x as for the heated scenes (band FRONT_BAND, capped at the tank width 2 m).
+strip, front_x as for the heated scenes (band FRONT_BAND, capped at the tank width 2 m), and
+  strip_wet_fraction    = the share of the strip's floor cells with alpha >= 0.5 (wet)
+  strip_heated_fraction = the share with alpha > 0.99 (their faces take heat: the mask)
 """
 import argparse
 import csv
@@ -517,9 +519,12 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
         r["t_star"] = r["t"]
     cols = ["t", "heat_content", "q_walls", "t_mean"]
     if surge:
-        cols = ["t", "t_star", "heat_content", "q_walls", "t_mean", "front_x"]
+        cols = ["t", "t_star", "heat_content", "q_walls", "t_mean", "front_x",
+                "strip_wet_fraction", "strip_heated_fraction"]
         mesh = CaseMesh(case_dir)
-    vcols = [c for c in cols if c not in ("t", "t_star", "front_x")]
+        x0, x1 = dbc.STRIP
+        strip = [i for i, c in enumerate(mesh.C) if c[1] < mesh.dx[i] and x0 < c[0] < x1]
+    vcols = [c for c in cols if c not in ("t", "t_star", "front_x") and not c.startswith("strip_")]
     step_rows = [(r["t"], [r[c] for c in vcols]) for r in steps]
     rows = []
     for t, d in time_dirs(case_dir):
@@ -530,6 +535,8 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
             row.setdefault("q_walls", 0.0)
             alpha = read_field(os.path.join(case_dir, d, "alpha.water"), mesh.n)
             row["front_x"] = front_x(mesh, alpha, dbc.TANK[scene][0])
+            row["strip_wet_fraction"] = sum(alpha[i] >= 0.5 for i in strip) / len(strip)
+            row["strip_heated_fraction"] = sum(alpha[i] > 0.99 for i in strip) / len(strip)
         rows.append(row)
     write_csv(os.path.join(res_dir, "series.csv"), cols, rows)
     k = max(1, len(steps) // POOL_STEP_ROWS)

@@ -5,7 +5,8 @@
 
 Prints markdown: per mesh the cells, steps, CPU time, end time and heat balance; then
 T_mean - 300 K and q_walls at the comparison times (metrics.json "at_t"), in brackets the
-relative change from the next-coarser mesh run to that time.
+relative change from the next-coarser mesh run to that time; and the shares of the strip's
+floor cells that are wet (alpha >= 0.5) and heated (alpha > 0.99, the mask).
 """
 import json
 import os
@@ -57,6 +58,16 @@ def main(argv=None):
             cells_q.append("–" if q is None else "%.3f%s" % (1e-6 * q, change(q, prev and prev[1])))
             prev = (dt, q)
         print("| %s | %s | %s |" % (t, " | ".join(cells_t), " | ".join(cells_q)))
+    print()
+    print("| t (s) | " + " | ".join("strip wet / heated %s" % mesh for mesh, _ in runs) + " |")
+    print("|---|" + "---|" * len(runs))
+    for t in times:
+        cells = []
+        for _, m in runs:
+            r = m["at_t"].get(t)
+            cells.append("–" if r is None or r.get("strip_wet_fraction") is None else
+                         "%.2f / %.2f" % (r["strip_wet_fraction"], r["strip_heated_fraction"]))
+        print("| %s | %s |" % (t, " | ".join(cells)))
 
 
 if __name__ == "__main__":
