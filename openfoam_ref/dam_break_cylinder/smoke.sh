@@ -4,10 +4,12 @@
 # that one snapshot, its VTK and free-surface contour are written), and the plain dam break
 # (`dam_break`, a/h = 10) to its end t = 0.3 s and the open-top PySPH dam break
 # (`dam_break_pysph`, h = 0.1 m) to its end t = 1.0 s (a few seconds each), and the heated
-# pool's film (`heat_pool --variant film`, 4 cells across the film, 12 cells) to t = 0.5 s, in a
+# pool's film (`heat_pool --variant film`, 4 cells across the film, 12 cells) to t = 0.5 s, and
+# the strip surge (`heat_strip_surge`, smoke mesh h = 20 mm) to t = 0.8 s, in a
 # temporary directory (the committed results are not touched). Checks the outputs, that heat
 # enters the water, that the fronts move out, the left-wall height falls and the water volume
-# is kept, and for the film the heat balance and the heat against the exact 1D answer.
+# is kept, for the film the heat balance and the heat against the exact 1D answer, and for the
+# surge that heat enters through the strip and balances.
 #   openfoam_ref/dam_break_cylinder/smoke.sh [--keep]
 # Exit codes: 0 pass, 1 fail, 77 OpenFOAM not installed (skipped).
 set -euo pipefail
@@ -130,4 +132,35 @@ print("dam-break smoke: heat_pool film cells %d, ExecutionTime %.1f s, largest h
                                             m["heat_balance_error_rect"]))
 PY
 echo "dam-break smoke: heat_pool ok in $(( $(date +%s) - start )) s"
+# the strip surge (`heat_strip_surge`, h = 20 mm, 2000 cells) to t = 0.8 s: on this mesh the
+# film over the strip first fills a floor cell (alpha > 0.99, the heated faces) at t ~ 0.55 s
+start=$(date +%s)
+run_smoke heat_strip_surge --t-end 0.8
+python3 - "$OF_RESULTS_ROOT/heat_strip_surge/smoke" <<'PY'
+import csv, json, math, sys
+res = sys.argv[1]
+m = json.load(open(res + "/metrics.json"))
+rows = list(csv.DictReader(open(res + "/series.csv")))
+cols = ["t", "t_star", "heat_content", "q_walls", "t_mean", "front_x", "strip_wet_fraction",
+        "strip_heated_fraction"]
+assert list(rows[0]) == cols, ("series.csv header", list(rows[0]))
+assert len(rows) == 81 and abs(float(rows[-1]["t"]) - 0.8) < 1e-9, ("write times", len(rows))
+assert all(math.isfinite(float(v)) for r in rows for v in r.values()), "non-finite values"
+assert all(r["t"] == r["t_star"] for r in rows), "t_star is t"
+assert all(0 <= float(r["strip_heated_fraction"]) <= float(r["strip_wet_fraction"]) <= 1 for r in rows), \
+    "strip fractions"
+assert m["cells"] == 2000 and m["cells_across_depth"] == 5, (m["cells"], m["cells_across_depth"])
+front = [float(r["front_x"]) for r in rows]
+assert abs(front[0] - 0.4) < 1e-9 and front[-1] > 1.0, ("front_x", front[0], front[-1])
+last = rows[-1]
+assert float(last["heat_content"]) > 0 and max(float(r["q_walls"]) for r in rows) > 0, \
+    ("no heat entered", last)
+assert 300 < float(last["t_mean"]) < 1000, last
+assert abs(m["heat_balance_error_rect"]) < 1e-3, ("heat balance", m["heat_balance_error_rect"])
+assert abs(m["water_area_change"]) < 1e-4, ("water volume", m["water_area_change"])
+print("dam-break smoke: heat_strip_surge cells %d, ExecutionTime %.1f s, front %.3f m, heat %.3g J/m, "
+      "heat balance %+.1e" % (m["cells"], m["execution_time_s"], front[-1],
+                             float(last["heat_content"]), m["heat_balance_error_rect"]))
+PY
+echo "dam-break smoke: heat_strip_surge ok in $(( $(date +%s) - start )) s"
 echo "dam-break smoke: PASS"
