@@ -24,6 +24,10 @@ def pct(x):
     return f"{100 * x:+.3f} %"
 
 
+def cpu(seconds):
+    return f"{seconds:.2g}" if seconds < 10 else f"{seconds:.0f}"
+
+
 def load(path):
     p = os.path.join(path, "metrics.json")
     return json.load(open(p)) if os.path.exists(p) else None
@@ -48,7 +52,7 @@ def plate(root):
     print("| case | mesh | cells | first cell (mm) | Δx at x = 0.2 (mm) | CPU s | Q' (MW/m) | "
           "error vs thin layer | vs boundary layer | observed order |")
     print("|" + "---|" * 10)
-    for variant in sorted(os.listdir(base)):
+    for variant in sorted(os.listdir(base), key=lambda v: ("noslip" in v, v)):
         runs = [(m, load(os.path.join(base, variant, m))) for m in MESHES]
         runs = [(m, r) for m, r in runs if r]
         if not runs:
@@ -65,7 +69,7 @@ def plate(root):
             bl = pct(r["q_total_error_boundary_layer"]) if noslip else "–"
             print(f"| {variant} | {m}{' †' if 'mapFields' in r.get('initial_condition', '') else ''}"
                   f" | {r['cells']} | {1e3 * r['first_cell_height']:.3f} | "
-                  f"{1e3 * r['first_cell_width']:.2f} | {r['execution_time_s']:.0f} | "
+                  f"{1e3 * r['first_cell_width']:.2f} | {cpu(r['execution_time_s'])} | "
                   f"{r['q_total'] / 1e6:.4f} | {pct(r['q_total_error'])} | {bl} | "
                   f"{order if i == len(runs) - 1 else ''} |")
 
@@ -89,7 +93,7 @@ def cylinder(root):
             print(f"| {r['pe']:g} | {m} | {r['cells']} | {r['first_cell_height']:.5f} | "
                   f"{r['cells_in_thermal_layer_front']['block_diagonal']}–"
                   f"{r['cells_in_thermal_layer_front']['block_middle']} | "
-                  f"{r['execution_time_s']:.1f} | {r['nu_mean']:.4f} | {pct(r['nu_error_thin_layer'])} | "
+                  f"{cpu(r['execution_time_s'])} | {r['nu_mean']:.4f} | {pct(r['nu_error_thin_layer'])} | "
                   f"{pct(r['nu_error_thin_layer_blockage'])} | "
                   f"{pct(r['nu_error_thin_layer_surface_speed'])} | "
                   f"{r['surface_speed_ratio_mean']:.4f} ({lo:.4f}–{hi:.4f}) | {extra} |")
