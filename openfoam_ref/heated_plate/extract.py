@@ -14,6 +14,7 @@ Writes into RESULTSDIR:
                 span, positive into the water); t = iteration for the steady slip runs, time (s)
                 for the no-slip runs (thinned to at most MAX_ROWS rows, the last row kept)
   q_local.csv   x, q_wall: the local heat flux (W/m^2) on the heated faces at the final state
+  u_profiles.csv  x, y, u, v across the channel at x = 0.05, 0.2, 0.7, 1.2 m (no slip, final state)
   metrics.json  q_total (the final q_walls), the thin-layer answer and the error against it,
                 mesh, cells, first_cell_height, execution_time_s, clock_time_s, solver, settings
 
@@ -83,6 +84,31 @@ def initial_condition(work):
         with open(mapped) as fh:
             return "mapFields from " + os.path.basename(fh.read().strip()) + " (latest time)"
     return "rest: uniform U, T = 300 K"
+
+
+def velocity_profiles(work, u):
+    """Rows (x, y, u, v) of the latest uProfiles sample (no slip), and per station the largest
+    u outside the floor layer (y > delta_99) with its height, and the share of the displaced
+    flow, int (u - U) dy over y > delta_99, that lies within 5 cm of the floor."""
+    tds = hc._time_dirs(os.path.join(work, "postProcessing", "uProfiles"))
+    if not tds:
+        return [], {}
+    rows, stats = [], {}
+    for name in sorted(os.listdir(tds[-1][1])):
+        x = float(name[1:].split("_")[0])
+        pts = [(r[0], r[1], r[2]) for r in hc.read_raw(os.path.join(tds[-1][1], name))]
+        rows += [(x, y, ux, uy) for y, ux, uy in pts]
+        d99 = BLASIUS_99 * math.sqrt(water.NU_W * x / u)
+        outer = [(y, ux) for y, ux, _ in pts if y > d99]
+        y_max, u_max = max(outer, key=lambda p: p[1])
+        seg = list(zip(outer[:-1], outer[1:]))
+        excess = sum(0.5 * (a[1] + b[1] - 2 * u) * (b[0] - a[0]) for a, b in seg)
+        near = sum(0.5 * (a[1] + b[1] - 2 * u) * (b[0] - a[0]) for a, b in seg if b[0] <= 0.05)
+        stats["x=%g" % x] = dict(u_max_outside_layer=u_max / u, y_of_u_max=y_max,
+                                 u_at_y_2cm=min(outer, key=lambda p: abs(p[0] - 0.02))[1] / u,
+                                 displaced_flow=excess, displaced_flow_below_5cm=near,
+                                 blasius_delta_star=1.7208 * math.sqrt(water.NU_W * x / u))
+    return sorted(rows), stats
 
 
 def thinned(n, most):
@@ -158,6 +184,13 @@ def main(argv=None):
     else:
         d99 = {x: BLASIUS_99 * math.sqrt(water.NU_W * x / u) for x in (mm.X_LEAD, 1.0, mm.X_TRAIL)}
         bl = load("heated_plate/boundary_layer.py")
+        prof_rows, prof_stats = velocity_profiles(work, u)
+        if prof_rows:
+            with open(os.path.join(out, "u_profiles.csv"), "w") as fh:
+                fh.write("x,y,u,v\n")
+                for row in prof_rows:
+                    fh.write(",".join(hc.fmt(v) for v in row) + "\n")
+            metrics["velocity_profiles"] = prof_stats
         _profile, q_bl = bl.march("noslip", u)
         _profile, q_core = bl.march("noslip_core", u)
         metrics.update(

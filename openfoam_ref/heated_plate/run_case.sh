@@ -74,7 +74,7 @@ if [ "$EXTRACT_ONLY" = 0 ]; then
     [ "$RESUME" = 1 ] && step "nothing to resume, starting afresh"
     step "setting up $work"
     fresh_case "$work" "$here/template"
-    [ "$WALL" = slip ] && rm "$work/system/temperatureTransport"
+    [ "$WALL" = slip ] && rm "$work/system/temperatureTransport" "$work/system/velocityProfiles"
     sed -i -e "s|@U@|$U|g" -e "s|@FLOOR_U@|$FLOOR_U|" "$work/0/U"
     sed -i -e "s|@NU@|$NU|" -e "s|@KAPPA@|$KAPPA|" "$work/constant/transportProperties"
     sed -i -e "s|@APPLICATION@|$APP|" -e "s|@ENDTIME@|$TEND|" -e "s|@DELTAT@|$DELTAT|" \
@@ -105,6 +105,13 @@ if [ "$EXTRACT_ONLY" = 0 ]; then
       step "foamToVTK (latest time, scratch only)"
       run_tool log.foamToVTK foamToVTK -latestTime -fields '(U p T)'
   fi
+  rm -rf postProcessing/uProfiles
+fi
+if [ "$WALL" = noslip ] && [ ! -d "$work/postProcessing/uProfiles" ]; then
+    step "velocity profiles (latest time)"
+    [ -f "$work/system/velocityProfiles" ] || cp "$here/template/system/velocityProfiles" "$work/system/"
+    (cd "$work" && run_tool log.velocityProfiles postProcess -dict system/velocityProfiles \
+        -latestTime -fields '(U)')
 fi
 
 step "extracting observables into $results"
