@@ -127,20 +127,13 @@ def doublet_row_surface(radius: float, height: float, n: int = 4001):
         return (z + c / np.tanh(math.pi * z / height)).imag
 
     theta = np.linspace(math.pi, 0.0, n)  # front (θ = 0 at x = −R) is polar angle π
-    r = np.empty(n)
-    for i, th in enumerate(theta):
-        lo, hi = 0.5 * radius, 1.5 * radius
-        e = np.exp(1j * th)
-        if th in (0.0, math.pi):
-            r[i] = radius
-            continue
-        for _ in range(100):
-            mid = 0.5 * (lo + hi)
-            if psi(mid * e) < 0.0:
-                lo = mid
-            else:
-                hi = mid
-        r[i] = 0.5 * (lo + hi)
+    e = np.exp(1j * theta[1:-1])
+    lo, hi = np.full(n - 2, 0.5 * radius), np.full(n - 2, 1.5 * radius)
+    for _ in range(100):  # bisection for every θ at once: ψ < 0 inside the body
+        mid = 0.5 * (lo + hi)
+        inside = psi(mid * e) < 0.0
+        lo, hi = np.where(inside, mid, lo), np.where(inside, hi, mid)
+    r = np.concatenate([[radius], 0.5 * (lo + hi), [radius]])  # the stagnation points at ±R
     z = r * np.exp(1j * theta)
     dw = 1.0 - (math.pi * c / height) / np.sinh(math.pi * z / height) ** 2
     ue = np.abs(dw)

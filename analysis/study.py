@@ -56,15 +56,16 @@ class StudyError(ValueError):
 # scenes: the metrics each produces, how to read them, and the exact values where they exist
 
 
-def _series_at(run_dir: str, column: str, t: float) -> float:
+def _series_at(run_dir: str, column: str, t: float, time: str = "t") -> float:
+    """series.csv's `column` interpolated at `time` = t (`time`: "t", or "t_star")."""
     s = read_series(run_dir)
-    if column not in s:
-        raise ValueError(f"{run_dir}: series.csv has no column '{column}'")
-    tt, v = s["t"], s[column]
-    ok = np.isfinite(v)
-    if not ok.any() or t < tt[ok][0] - 1e-9 or t > tt[ok][-1] + 1e-9:
-        raise ValueError(f"{run_dir}: series.csv does not reach t = {t} in '{column}'")
-    return float(np.interp(t, tt[ok], v[ok]))
+    if column not in s or time not in s:
+        raise ValueError(f"{run_dir}: series.csv has no column '{column}' or '{time}'")
+    ok = np.isfinite(s[column]) & np.isfinite(s[time])
+    tt, v = s[time][ok], s[column][ok]
+    if not len(tt) or t < tt[0] - 1e-9 or t > tt[-1] + 1e-9:
+        raise ValueError(f"{run_dir}: series.csv does not reach {time} = {t} in '{column}'")
+    return float(np.interp(t, tt, v))
 
 
 def _case_of(run_dir: str) -> dict:
@@ -124,25 +125,15 @@ def _slab_theta_l2(run_dir: str, at: float) -> float:
     return float(np.sqrt(((theta - exact) ** 2).sum() / (exact ** 2).sum()))
 
 
-def _at_t_star(column: str, offset: float = 0.0):
-    """A series.csv column (SPH and OpenFOAM alike) interpolated at t* (its `t_star` column),
-    less `offset`."""
-    def read(run_dir: str, at: float) -> float:
-        s = read_series(run_dir)
-        if "t_star" not in s or column not in s:
-            raise ValueError(f"{run_dir}: series.csv lacks t_star or {column}")
-        ok = np.isfinite(s[column]) & np.isfinite(s["t_star"])
-        ts, v = s["t_star"][ok], s[column][ok]
-        if not len(ts) or at < ts[0] - 1e-9 or at > ts[-1] + 1e-9:
-            raise ValueError(f"{run_dir}: series.csv does not reach t* = {at}")
-        return float(np.interp(at, ts, v)) - offset
-    return read
+def _at(column: str, offset: float = 0.0, time: str = "t"):
+    """A series.csv column (SPH and OpenFOAM alike) interpolated at t (or t*), less `offset`."""
+    return lambda run_dir, at: _series_at(run_dir, column, at, time) - offset
 
 
 # heated dam breaks (SPEC §2.2–2.3): the water starts at 300 K; its mean temperature enters as
 # the rise above that, so that the error is relative to the heating
-HEATED_DAM_BREAK = {"t_mean": {"read": _at_t_star("t_mean", 300.0), "at": True},
-                    "q_0": {"read": _at_t_star("q_0"), "at": True}, "q_1": {"read": _at_t_star("q_1"), "at": True}}
+HEATED_DAM_BREAK = {"t_mean": {"read": _at("t_mean", 300.0, "t_star"), "at": True},
+                    "q_0": {"read": _at("q_0", time="t_star"), "at": True}, "q_1": {"read": _at("q_1", time="t_star"), "at": True}}
 
 DAM_A, DAM_G = 0.146, 9.81
 
@@ -188,11 +179,6 @@ def _strip_heat(run_dir: str, at=None) -> float:
     return float(np.trapezoid(q[w], t[w]) / (t[w][-1] - t[w][0]))
 
 
-def _at_t(column: str, offset: float = 0.0):
-    """A series.csv column (SPH and OpenFOAM alike) interpolated at t, less `offset`."""
-    return lambda run_dir, at: _series_at(run_dir, column, at) - offset
-
-
 def _contact(name):
     return {"heat_per_area": {"read": _heat_per_area, "at": True, "exact": lambda d, at: heat_problems.contact_exact(name, at)}}
 
@@ -217,7 +203,7 @@ SCENES = {
     "heated_plate": {"twin": ("heated_plate", ["--u", "1", "--wall", "slip"]), "metrics": _plate("heated_plate")},
     "heated_plate_u3": {"twin": ("heated_plate", ["--u", "3", "--wall", "slip"]), "metrics": _plate("heated_plate_u3")},
     "heat_strip_surge": {"twin": ("heat_strip_surge", []),
-                         "metrics": {"t_mean_rise": {"read": _at_t("t_mean", 300.0), "at": True}, "q_walls": {"read": _at_t("q_walls"), "at": True}}},
+                         "metrics": {"t_mean_rise": {"read": _at("t_mean", 300.0), "at": True}, "q_walls": {"read": _at("q_walls"), "at": True}}},
     "heated_cylinder_potential": {"twin": ("heated_cylinder_potential", ["--pe", "300"]),
                                   "metrics": {"nu_mean": {"read": _summary_metric("nu_mean"), "at": False, "exact": lambda d, at: heat_problems.cylinder_exact()}}},
     "dam_break_two_cylinders": {"twin": ("dam_break_two_cylinders", []), "metrics": HEATED_DAM_BREAK},
