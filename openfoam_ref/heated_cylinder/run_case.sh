@@ -76,13 +76,7 @@ CASE_LABEL="heated_cylinder re$RE $MESH"
 . "$here/../case_lib.sh"
 
 if [ "$EXTRACT_ONLY" = 0 ]; then
-  if [ "$RESUME" = 1 ] && [ -d "$work/constant/polyMesh" ]; then
-    step "resuming in $work"
-    sed -i "s/^endTime .*/endTime         $TEND;/" "$work/system/controlDict"
-  else
-    [ "$RESUME" = 1 ] && step "nothing to resume, starting afresh"
-    step "setting up $work"
-    fresh_case "$work" "$here/template"
+  if ! resume_case "$work" "$work/constant/polyMesh" "$TEND" "$here/template"; then
     if [ "$KICK" = 1 ]; then
         # start-up kick: the cylinder rotates (omega = 1, surface speed 0.5 U) for 0 <= t <= 3,
         # ramped to rest by t = 3.5; this breaks the symmetry so that shedding saturates early.

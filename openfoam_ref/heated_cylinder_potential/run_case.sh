@@ -46,13 +46,7 @@ CASE_LABEL="heated_cylinder_potential $variant $MESH"
 . "$here/../case_lib.sh"
 
 if [ "$EXTRACT_ONLY" = 0 ]; then
-  if [ "$RESUME" = 1 ] && [ -e "$work/potential_done" ]; then
-    step "resuming in $work"
-    sed -i "s/^endTime .*/endTime         $TEND;/" "$work/system/controlDict"
-  else
-    [ "$RESUME" = 1 ] && step "nothing to resume, starting afresh"
-    step "setting up $work"
-    fresh_case "$work" "$here/template"
+  if ! resume_case "$work" "$work/potential_done" "$TEND" "$here/template"; then
     sed -i -e "s|@KAPPA@|$KAPPA|" "$work/constant/transportProperties"
     sed -i -e "s|@ENDTIME@|$TEND|g" "$work/system/controlDict"
     sed -i -e "s|@NONORTH@|$NONORTH|" "$work/system/fvSolution"

@@ -67,13 +67,7 @@ CASE_LABEL="heated_plate $variant $MESH"
 . "$here/../case_lib.sh"
 
 if [ "$EXTRACT_ONLY" = 0 ]; then
-  if [ "$RESUME" = 1 ] && [ -d "$work/constant/polyMesh" ]; then
-    step "resuming in $work"
-    sed -i "s/^endTime .*/endTime         $TEND;/" "$work/system/controlDict"
-  else
-    [ "$RESUME" = 1 ] && step "nothing to resume, starting afresh"
-    step "setting up $work"
-    fresh_case "$work" "$here/template"
+  if ! resume_case "$work" "$work/constant/polyMesh" "$TEND" "$here/template"; then
     [ "$WALL" = slip ] && rm "$work/system/temperatureTransport" "$work/system/velocityProfiles"
     sed -i -e "s|@U@|$U|g" -e "s|@FLOOR_U@|$FLOOR_U|" "$work/0/U"
     sed -i -e "s|@NU@|$NU|" -e "s|@KAPPA@|$KAPPA|" "$work/constant/transportProperties"
