@@ -331,12 +331,18 @@ fn default_delta() -> f64 {
 fn default_alpha() -> f64 {
     0.03
 }
+/// Default τ of the volume relaxation (module `scheme::continuity`), in units of h/c0.
+pub const VOLUME_RELAXATION_TIME: f64 = 100.0;
+
+/// Default tolerance d of the volume relaxation.
+pub const VOLUME_TOLERANCE: f64 = 5.0e-3;
+
 fn default_volume_relaxation_time() -> f64 {
-    crate::scheme::continuity::VOLUME_RELAXATION_TIME
+    VOLUME_RELAXATION_TIME
 }
 
 fn default_volume_tolerance() -> f64 {
-    crate::scheme::continuity::VOLUME_TOLERANCE
+    VOLUME_TOLERANCE
 }
 
 fn default_shifting_cfl() -> f64 {
@@ -506,6 +512,11 @@ impl Case {
         self.numerics.c0.unwrap_or_else(|| self.numerics.c0_factor * self.numerics.u_ref.unwrap_or(0.0))
     }
 
+    /// Buffer depth on `side` (0 where there is none): the extent of the buffer outside the domain.
+    pub fn buffer_depth(&self, side: Side) -> f64 {
+        self.open_boundary.iter().enumerate().find(|(_, o)| o.side == side).map_or(0.0, |(i, _)| self.buffer_layers(i) as f64 * self.numerics.dx)
+    }
+
     /// Depth of the buffer of open boundary i, in layers.
     pub fn buffer_layers(&self, i: usize) -> usize {
         self.open_boundary[i].layers.unwrap_or_else(|| self.min_buffer_layers())
@@ -550,14 +561,38 @@ impl Case {
         v
     }
 
-    /// The time-step limits (SPEC §1, `integrator::limits`) the case alone decides, with their
+    /// The time-step limits (SPEC §1) of the case at smoothing length h and speed of sound c0, for the largest speed
+    /// `u_max` and acceleration `a_max` (∞ where a term is absent).
+    pub fn limits(&self, h: f64, c0: f64, u_max: f64, a_max: f64) -> DtLimits {
+        let m = &self.material;
+        let kappa = match (m.conductivity, m.cp) {
+            (Some(k), Some(cp)) if self.physics.heat => k / (m.rho0 * cp),
+            _ => 0.0,
+        };
+        let inf = f64::INFINITY;
+        DtLimits {
+            acoustic: self.numerics.cfl * h / (c0 + u_max),
+            viscous: if self.physics.viscosity && m.nu > 0.0 { 0.125 * h * h / m.nu } else { inf },
+            force: if a_max > 0.0 { 0.25 * (h / a_max).sqrt() } else { inf },
+            thermal: if kappa > 0.0 { 0.125 * h * h / kappa } else { inf },
+        }
+    }
+
+    /// The bounds of the maximum principle: the smallest and largest of the initial fluid
+    /// temperatures and the Dirichlet wall and body temperatures.
+    pub fn temperature_bounds(&self) -> (f64, f64) {
+        let vals = self.fluid.iter().filter_map(|b| b.temperature).chain(self.domain.wall_temperatures()).chain(self.body.iter().filter_map(|b| b.temperature));
+        vals.fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(v), a.1.max(v)))
+    }
+
+    /// The time-step limits (SPEC §1, `limits`) the case alone decides, with their
     /// names: acoustic cfl h/(c0 + U) with U the largest declared speed, viscous 0.125 h²/ν,
     /// thermal 0.125 h²/κ, force 0.25 √(h/|g|) (the flow's acceleration is at least gravity's);
     /// absent terms are left out.
     pub fn dt_limits(&self) -> Vec<(&'static str, f64)> {
         let u = self.declared_speeds().iter().map(|s| s.1).fold(0.0, f64::max);
         let g = self.material.gravity[0].hypot(self.material.gravity[1]);
-        let l = crate::integrator::limits(self, self.h(), self.c0(), u, g);
+        let l = self.limits(self.h(), self.c0(), u, g);
         let named = [("acoustic cfl h/(c0 + U)", l.acoustic), ("viscous 0.125 h²/ν", l.viscous), ("thermal 0.125 h²/κ", l.thermal), ("force 0.25 √(h/|g|)", l.force)];
         named.into_iter().filter(|n| n.1 != f64::INFINITY).collect()
     }
@@ -568,6 +603,19 @@ impl Case {
 
     /// Checks values, ranges and geometry.
     pub fn validate(&self) -> Result<(), CaseError> {
+        self.validate_name()?;
+        self.validate_domain()?;
+        self.validate_numerics()?;
+        self.validate_material()?;
+        self.validate_output()?;
+        self.validate_fluid()?;
+        self.validate_open_boundaries()?;
+        self.validate_bodies()?;
+        self.validate_speeds_and_dt()
+    }
+
+    /// `case.name`: it names the default output directory out/<name>.
+    fn validate_name(&self) -> Result<(), CaseError> {
         let name = &self.case.name;
         if name.trim().is_empty() {
             return err("case.name", "must not be empty");
@@ -576,6 +624,11 @@ impl Case {
         if name.contains(['/', '\\', '\0']) || name == "." || name == ".." || name.trim() != name {
             return err("case.name", format!("{name:?} must be a plain file name (no '/', '\\', \".\" or \"..\", no surrounding spaces): it names the output directory out/<name>"));
         }
+        Ok(())
+    }
+
+    /// `[domain]`: sizes, walls, periodic and open sides, wall temperatures and strips.
+    fn validate_domain(&self) -> Result<(), CaseError> {
         let d = &self.domain;
         positive("domain.width", d.width)?;
         positive("domain.height", d.height)?;
@@ -636,9 +689,14 @@ impl Case {
             }
             temperature(&format!("{key}.temperature"), h.temperature)?;
         }
+        Ok(())
+    }
 
+    /// `[numerics]`: spacing, smoothing length, speed of sound, constants, the periodic grid.
+    fn validate_numerics(&self) -> Result<(), CaseError> {
         let n = &self.numerics;
         positive("numerics.dx", n.dx)?;
+        let d = &self.domain;
         let lmin = d.width.min(d.height);
         if n.dx > lmin / 4.0 {
             return err("numerics.dx", format!("{} is too coarse: at least 4 particles must fit across the domain (dx ≤ {})", n.dx, lmin / 4.0));
@@ -682,8 +740,12 @@ impl Case {
                 );
             }
         }
+        Ok(())
+    }
 
-        let m = &self.material;
+    /// `[material]` and the physics it must carry.
+    fn validate_material(&self) -> Result<(), CaseError> {
+        let (m, d) = (&self.material, &self.domain);
         positive("material.rho0", m.rho0)?;
         if !(m.nu >= 0.0) || !m.nu.is_finite() {
             return err("material.nu", format!("must be ≥ 0, got {}", m.nu));
@@ -709,8 +771,12 @@ impl Case {
         if self.physics.artificial_viscosity && !self.physics.free_surface {
             return err("physics.artificial_viscosity", "acts in the free-surface region only (eq. 11): it needs physics.free_surface");
         }
+        Ok(())
+    }
 
-        let o = &self.output;
+    /// `[output]`.
+    fn validate_output(&self) -> Result<(), CaseError> {
+        let (o, m) = (&self.output, &self.material);
         if !(o.t_end >= 0.0) || !o.t_end.is_finite() {
             return err("output.t_end", format!("must be ≥ 0, got {}", o.t_end));
         }
@@ -728,11 +794,16 @@ impl Case {
                 return err(format!("output.frame_times[{i}]"), format!("must be ≥ 0, got {t}"));
             }
         }
+        Ok(())
+    }
 
+    /// `[[fluid]]` blocks: inside the domain, not overlapping, with their temperature.
+    fn validate_fluid(&self) -> Result<(), CaseError> {
         if self.fluid.is_empty() {
             return err("fluid", "no fluid block: a case needs at least one [[fluid]] table");
         }
-        let eps = 1e-12 * lmin;
+        let (d, n) = (&self.domain, &self.numerics);
+        let eps = 1e-12 * d.width.min(d.height);
         for (i, b) in self.fluid.iter().enumerate() {
             let key = format!("fluid[{i}]");
             finite(&format!("{key}.min"), &b.min)?;
@@ -777,7 +848,13 @@ impl Case {
                 }
             }
         }
-        self.validate_open_boundaries()?;
+        Ok(())
+    }
+
+    /// `[[body]]`: inside the domain, apart from each other and from the fluid blocks.
+    fn validate_bodies(&self) -> Result<(), CaseError> {
+        let (d, n) = (&self.domain, &self.numerics);
+        let eps = 1e-12 * d.width.min(d.height);
         for (i, b) in self.body.iter().enumerate() {
             let key = format!("body[{i}]");
             finite(&format!("{key}.center"), &b.center)?;
@@ -804,7 +881,7 @@ impl Case {
                 }
             }
         }
-        self.validate_speeds_and_dt()
+        Ok(())
     }
 
     /// Every declared speed well below c0 (c0 ≥ 10·|u|, eq. 4), and a fixed `numerics.dt`
@@ -932,5 +1009,20 @@ impl Case {
                 Ok(BodyShape::Square { center: b.center, half: 0.5 * s })
             }
         }
+    }
+}
+
+/// The limits of one step; `dt` is their minimum (or the case's fixed dt).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DtLimits {
+    pub acoustic: f64,
+    pub viscous: f64,
+    pub force: f64,
+    pub thermal: f64,
+}
+
+impl DtLimits {
+    pub fn min(&self) -> f64 {
+        self.acoustic.min(self.viscous).min(self.force).min(self.thermal)
     }
 }

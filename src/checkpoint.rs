@@ -15,6 +15,14 @@ use std::io;
 use std::path::Path;
 
 /// The run's bookkeeping at a checkpoint.
+/// Where an initialised run started: the source directory, its checkpoint time and spacing.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Origin {
+    pub dir: String,
+    pub t: f64,
+    pub dx: f64,
+}
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct RunState {
     pub t: f64,
@@ -64,7 +72,7 @@ pub struct RunState {
     /// A run initialised from another (module `remap`): the source and its time, where this
     /// run's clock started.
     #[serde(default)]
-    pub initialised_from: Option<crate::remap::Origin>,
+    pub initialised_from: Option<Origin>,
 }
 
 impl RunState {

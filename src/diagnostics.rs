@@ -105,8 +105,9 @@ pub fn check_health(s: &Scene) -> Result<(), String> {
     }
     let (i, depth) = wall_penetration(s);
     if depth > 0.5 * s.dx {
+        let what = if f.kind[i] == crate::particles::Kind::Buffer as u8 { "open-boundary buffer particle" } else { "fluid particle" };
         return Err(format!(
-            "unstable at t = {:.6e}: fluid particle {i} entered a wall or body at ({:.5}, {:.5}), {:.3} Δx behind its surface (past the first ghost layer)",
+            "unstable at t = {:.6e}: {what} {i} entered a wall or body at ({:.5}, {:.5}), {:.3} Δx behind its surface (past the first ghost layer)",
             s.t,
             f.x[i],
             f.y[i],
@@ -116,9 +117,10 @@ pub fn check_health(s: &Scene) -> Result<(), String> {
     Ok(())
 }
 
-/// The deepest fluid particle behind a wall or body surface: (index, depth ≥ 0). The first
-/// ghost layer lies Δx/2 behind the surface; a centre between the surface and that layer is
-/// the known slight overshoot of impacts, reported in `max_wall_penetration_dx`.
+/// The deepest particle of the fluid set (fluid or open-boundary buffer) behind a wall or body
+/// surface: (index, depth ≥ 0). The first ghost layer lies Δx/2 behind the surface; a centre
+/// between the surface and that layer is the known slight overshoot of impacts, reported in
+/// `max_wall_penetration_dx`.
 pub fn wall_penetration(s: &Scene) -> (usize, f64) {
     let f = &s.fluid;
     let (d, bodies) = (&s.case.domain, &s.bodies[..]);
@@ -163,13 +165,6 @@ pub fn heat(s: &Scene, t_ref: f64) -> Option<Heat> {
 pub fn temperature_range(s: &Scene) -> Option<(f64, f64)> {
     let t = s.fluid.temperature.as_ref()?;
     Some(t.par_iter().map(|&x| (x, x)).reduce(|| (f64::INFINITY, f64::NEG_INFINITY), |a, b| (a.0.min(b.0), a.1.max(b.1))))
-}
-
-/// The bounds of the maximum principle: the smallest and largest of the initial fluid
-/// temperatures and the Dirichlet wall and body temperatures.
-pub fn temperature_bounds(c: &crate::case::Case) -> (f64, f64) {
-    let vals = c.fluid.iter().filter_map(|b| b.temperature).chain(c.domain.wall_temperatures()).chain(c.body.iter().filter_map(|b| b.temperature));
-    vals.fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(v), a.1.max(v)))
 }
 
 /// Scales of the force and heat coefficients of a cylinder in a stream (SPEC §2.1): for a case
@@ -224,16 +219,14 @@ pub const HYSTERESIS: f64 = 0.3;
 /// repeat: with three or more, the spread of the periods (`period_spread`, standard deviation
 /// over mean) must not exceed `MAX_PERIOD_SPREAD`; an irregular lift (noise, a wake that only
 /// meanders) is treated as a steady wake.
-pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(&'static str, Option<f64>)> {
-    let mut lines = series.lines();
-    let head: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-    let col = |n: &str| head.iter().position(|h| *h == n);
-    let (Some(it), Some(id), Some(il)) = (col("t"), col("cd"), col("cl")) else { return Vec::new() };
+pub fn wake_statistics(series: &crate::output::Series, t0: f64, c: &CylinderCoefficients) -> Option<WakeStatistics> {
+    let col = |n: &str| series.column(n);
+    let (Some(it), Some(id), Some(il)) = (col("t"), col("cd"), col("cl")) else { return None };
     let inu = col("nu_mean");
     let (icp, icv) = (col("cd_pressure"), col("cd_viscous"));
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).filter(|r: &Vec<f64>| r.len() == head.len() && r[it] >= t0).collect();
+    let rows: Vec<&Vec<f64>> = series.rows.iter().filter(|r| r[it] >= t0).collect();
     if rows.len() < 2 {
-        return Vec::new();
+        return None;
     }
     let t: Vec<f64> = rows.iter().map(|r| r[it]).collect();
     let cl: Vec<f64> = rows.iter().map(|r| r[il]).collect();
@@ -307,18 +300,34 @@ pub fn wake_statistics(series: &str, t0: f64, c: &CylinderCoefficients) -> Vec<(
         }
         2.0 * re.hypot(im) / (t1 - t0)
     });
-    vec![
-        ("cd_mean", Some(mean(id, a, b))),
-        ("cl_amplitude", Some(amplitude)),
-        ("cl_fundamental", fundamental),
-        ("strouhal", st),
-        ("nu_mean", inu.map(|k| mean(k, a, b))),
-        ("cd_pressure_mean", icp.map(|k| mean(k, a, b))),
-        ("cd_viscous_mean", icv.map(|k| mean(k, a, b))),
-        ("shedding_periods", Some(periods as f64)),
-        ("statistics_from", Some(t[a])),
-        ("period_spread", spread),
-    ]
+    Some(WakeStatistics {
+        cd_mean: mean(id, a, b),
+        cl_amplitude: amplitude,
+        cl_fundamental: fundamental,
+        strouhal: st,
+        nu_mean: inu.map(|k| mean(k, a, b)),
+        cd_pressure_mean: icp.map(|k| mean(k, a, b)),
+        cd_viscous_mean: icv.map(|k| mean(k, a, b)),
+        shedding_periods: periods as f64,
+        statistics_from: t[a],
+        period_spread: spread,
+    })
+}
+
+/// The wake's statistics (`wake_statistics`), keys of summary.json's `metrics`; a quantity that
+/// does not exist (no shedding, no heat) is null.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct WakeStatistics {
+    pub cd_mean: f64,
+    pub cl_amplitude: f64,
+    pub cl_fundamental: Option<f64>,
+    pub strouhal: Option<f64>,
+    pub nu_mean: Option<f64>,
+    pub cd_pressure_mean: Option<f64>,
+    pub cd_viscous_mean: Option<f64>,
+    pub shedding_periods: f64,
+    pub statistics_from: f64,
+    pub period_spread: Option<f64>,
 }
 
 /// Wall heat flux along a round body (circle or ring), from the per-ghost heat flows of the
@@ -365,6 +374,7 @@ pub fn surface_heat_flux(s: &Scene, sc: &crate::scheme::Scheme, body: usize, bin
 #[cfg(test)]
 mod tests {
     use super::ordered_reduce;
+    use crate::output::Series;
 
     #[test]
     fn wake_statistics_of_a_sine_lift() {
@@ -377,23 +387,20 @@ mod tests {
             // the lift's phase is off the samples; a drag oscillating at twice the frequency
             text.push_str(&format!("{t},{},{}\n", 1.4 + 0.05 * (2.0 * w).sin(), 0.1 + 0.3 * (w + 0.3).sin()));
         }
-        let m: std::collections::HashMap<_, _> = super::wake_statistics(&text, 50.0, &c).into_iter().collect();
-        assert!((m["strouhal"].unwrap() - f).abs() < 1e-4, "{m:?}");
-        assert!((m["cl_amplitude"].unwrap() - 0.3).abs() < 1e-3, "{m:?}");
-        assert!((m["cd_mean"].unwrap() - 1.4).abs() < 1e-4, "{m:?}");
-        assert!((m["cl_fundamental"].unwrap() - 0.3).abs() < 1e-3, "{m:?}");
+        let m = super::wake_statistics(&Series::parse(&text), 50.0, &c).unwrap();
+        assert!((m.strouhal.unwrap() - f).abs() < 1e-4, "{m:?}");
+        assert!((m.cl_amplitude - 0.3).abs() < 1e-3, "{m:?}");
+        assert!((m.cd_mean - 1.4).abs() < 1e-4, "{m:?}");
+        assert!((m.cl_fundamental.unwrap() - 0.3).abs() < 1e-3, "{m:?}");
         // up-crossings at 5k − 0.24: 54.76 … 94.76 (99.76 rises to +30% only after t = 100)
-        assert_eq!(m["shedding_periods"], Some(8.0));
+        assert_eq!(m.shedding_periods, 8.0);
         // a steady wake: no period, means over the window
         let steady: String = std::iter::once("t,cd,cl\n".to_string()).chain((0..=100).map(|k| format!("{},2.0,0.0\n", k as f64 * 0.1))).collect();
-        let m: std::collections::HashMap<_, _> = super::wake_statistics(&steady, 5.0, &c).into_iter().collect();
-        assert_eq!((m["strouhal"], m["cd_mean"], m["cl_amplitude"]), (None, Some(2.0), Some(0.0)));
+        let m = super::wake_statistics(&Series::parse(&steady), 5.0, &c).unwrap();
+        assert_eq!((m.strouhal, m.cd_mean, m.cl_amplitude), (None, 2.0, 0.0));
         // a sine under noise of a fifth of its amplitude still sheds; noise alone does not
-        let mut seed = 12345u64;
-        let mut noise = move || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut seed = crate::random::Lcg(12345);
+        let mut noise = move || seed.next() - 0.5;
         let (mut noisy, mut pure_noise) = (String::from("t,cd,cl\n"), String::from("t,cd,cl\n"));
         for k in 0..=2000 {
             let t = 0.05 * k as f64;
@@ -401,14 +408,14 @@ mod tests {
             noisy.push_str(&format!("{t},1.4,{}\n", 0.3 * (2.0 * std::f64::consts::PI * f * t).sin() + e));
             pure_noise.push_str(&format!("{t},1.4,{}\n", e));
         }
-        let m: std::collections::HashMap<_, _> = super::wake_statistics(&noisy, 50.0, &c).into_iter().collect();
-        assert!((m["strouhal"].unwrap() - f).abs() < 0.01 * f && m["period_spread"].unwrap() < super::MAX_PERIOD_SPREAD, "{m:?}");
+        let m = super::wake_statistics(&Series::parse(&noisy), 50.0, &c).unwrap();
+        assert!((m.strouhal.unwrap() - f).abs() < 0.01 * f && m.period_spread.unwrap() < super::MAX_PERIOD_SPREAD, "{m:?}");
         // max − min is raised by the noise (±0.06), the fundamental is not
-        assert!(m["cl_amplitude"].unwrap() > 0.33, "{m:?}");
-        assert!((m["cl_fundamental"].unwrap() - 0.3).abs() < 0.006, "{m:?}");
-        let m: std::collections::HashMap<_, _> = super::wake_statistics(&pure_noise, 50.0, &c).into_iter().collect();
-        assert!(m["period_spread"].unwrap() > super::MAX_PERIOD_SPREAD, "{m:?}");
-        assert_eq!((m["strouhal"], m["shedding_periods"]), (None, Some(0.0)), "{m:?}");
+        assert!(m.cl_amplitude > 0.33, "{m:?}");
+        assert!((m.cl_fundamental.unwrap() - 0.3).abs() < 0.006, "{m:?}");
+        let m = super::wake_statistics(&Series::parse(&pure_noise), 50.0, &c).unwrap();
+        assert!(m.period_spread.unwrap() > super::MAX_PERIOD_SPREAD, "{m:?}");
+        assert_eq!((m.strouhal, m.shedding_periods), (None, 0.0), "{m:?}");
     }
 
     #[test]

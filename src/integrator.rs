@@ -6,45 +6,13 @@
 //! Time-step limits (SPEC §1): acoustic `cfl h/(c0 + U_max)`, viscous `0.125 h²/ν`,
 //! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ`.
 
-use crate::case::ShiftedTemperature;
-use crate::scene::Scene;
+use crate::case::{DtLimits, ShiftedTemperature};
+use crate::scene::{nearest_wall, Scene};
 use crate::scheme::{shifting, Scheme};
 use rayon::prelude::*;
 
-/// The limits of one step; `dt` is their minimum (or the case's fixed dt).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct DtLimits {
-    pub acoustic: f64,
-    pub viscous: f64,
-    pub force: f64,
-    pub thermal: f64,
-}
-
-impl DtLimits {
-    pub fn min(&self) -> f64 {
-        self.acoustic.min(self.viscous).min(self.force).min(self.thermal)
-    }
-}
-
 pub fn dt_limits(s: &Scene, u_max: f64, a_max: f64) -> DtLimits {
-    limits(&s.case, s.kernel.h, s.eos.c0, u_max, a_max)
-}
-
-/// The limits of `case` at smoothing length h and speed of sound c0, for the largest speed
-/// `u_max` and acceleration `a_max` (∞ where a term is absent).
-pub fn limits(case: &crate::case::Case, h: f64, c0: f64, u_max: f64, a_max: f64) -> DtLimits {
-    let m = &case.material;
-    let kappa = match (m.conductivity, m.cp) {
-        (Some(k), Some(cp)) if case.physics.heat => k / (m.rho0 * cp),
-        _ => 0.0,
-    };
-    let inf = f64::INFINITY;
-    DtLimits {
-        acoustic: case.numerics.cfl * h / (c0 + u_max),
-        viscous: if case.physics.viscosity && m.nu > 0.0 { 0.125 * h * h / m.nu } else { inf },
-        force: if a_max > 0.0 { 0.25 * (h / a_max).sqrt() } else { inf },
-        thermal: if kappa > 0.0 { 0.125 * h * h / kappa } else { inf },
-    }
+    s.case.limits(s.kernel.h, s.eos.c0, u_max, a_max)
 }
 
 /// Saved state at the start of a step.
@@ -59,10 +27,10 @@ pub struct Integrator {
     pub last: DtLimits,
     pub u_max: f64,
     pub a_max: f64,
-    /// Particle-steps at which the impermeability guard acted (`walls::impermeable`).
+    /// Particle-steps at which the impermeability guard acted (`impermeable`).
     pub wall_corrections: u64,
     /// Deepest fluid particle behind a wall or body surface at the end of any step of this run
-    /// segment (`walls::impermeable` measures it).
+    /// segment (`impermeable` measures it).
     pub max_penetration: f64,
 }
 
@@ -123,19 +91,19 @@ impl Integrator {
         if sc.terms.shifting {
             self.shift(s, sc);
         }
-        let (corrected, depth) = crate::boundary::walls::impermeable(s);
+        let (corrected, depth) = impermeable(s);
         self.wall_corrections += corrected;
         self.max_penetration = self.max_penetration.max(depth);
         s.wrap_periodic();
         if let Some(os) = &mut s.open_sides {
             if os.remove_escaped(&mut s.fluid, &s.eos) {
-                sc.invalidate_lists();
+                sc.lists.invalidate();
             }
         }
         if let Some(ob) = &mut s.open {
             // crossings change kinds only; a removal renumbers the set
             if ob.exchange(&mut s.fluid) {
-                sc.invalidate_lists();
+                sc.lists.invalidate();
             }
         }
         s.step += 1;
@@ -184,7 +152,7 @@ impl Integrator {
             let g = &geo[i];
             let isolated = g.gamma < shifting::ISOLATED_KERNEL_SUM;
             let d = shifting::displacement(rates[i].shift, scale, fs_on && fsr[i], isolated, g.normal);
-            match crate::scene::nearest_wall(dom, bodies, [x, y]) {
+            match nearest_wall(dom, bodies, [x, y]) {
                 Some((dist, n)) if dist < guard => (shifting::guard_wall(d, n), Some(n)),
                 _ => (d, None),
             }
@@ -192,13 +160,17 @@ impl Integrator {
         let displacement = |i: usize, x: f64, y: f64| guarded(i, x, y).0;
         let f = &mut s.fluid;
         let g_ref = sc.isotherm_gradient;
+        let kind = &f.kind;
         match (&mut f.temperature, sc.shift_temperature) {
             (Some(t), Some(ShiftedTemperature::Corrected)) => f.x.par_iter_mut().zip(f.y.par_iter_mut()).zip(t.par_iter_mut()).enumerate().for_each(|(i, ((x, y), t))| {
                 let d = displacement(i, *x, *y);
                 *x += d[0];
                 *y += d[1];
-                let r = &rates[i];
-                *t = shifting::corrected_temperature(*t, d, r.grad_t, r.t_range);
+                // buffer particles: no shift, and cleared rates hold no temperature range
+                if kind[i] == crate::particles::Kind::Fluid as u8 {
+                    let r = &rates[i];
+                    *t = shifting::corrected_temperature(*t, d, r.grad_t, r.t_range);
+                }
             }),
             (Some(_), Some(ShiftedTemperature::Isothermal)) => f.x.par_iter_mut().zip(f.y.par_iter_mut()).enumerate().for_each(|(i, (x, y))| {
                 let (d, wall) = guarded(i, *x, *y);
@@ -213,4 +185,46 @@ impl Integrator {
             }),
         }
     }
+}
+
+/// Impermeability guard (our choice): a fluid particle whose centre lies behind a wall or body
+/// surface loses the part of its velocity that points further in. Returns how many particles
+/// it corrected and the depth of the deepest fluid particle behind a surface (0 if none), so
+/// that the penetration is known at every step. The ghost pressure of eq. 13 cannot carry a
+/// film one or two particles thick (the half support of ghosts below a particle with p ≈ 0
+/// gives about half its weight), so such films sink slowly into the wall (`dam_break_cylinder`
+/// at Δx = 0.01 stopped at t = 1.70 s with a film on the cylinder 0.52Δx inside).
+/// Well-resolved flows never trigger it; the count is `wall_velocity_corrections` in
+/// summary.json.
+pub fn impermeable(s: &mut Scene) -> (u64, f64) {
+    let (dom, bodies) = (&s.case.domain, &s.bodies);
+    if dom.walls.is_empty() && bodies.is_empty() {
+        return (0, 0.0);
+    }
+    let f = &mut s.fluid;
+    let fluid = crate::particles::Kind::Fluid as u8;
+    let kind = &f.kind;
+    f.vx.par_iter_mut()
+        .zip(f.vy.par_iter_mut())
+        .zip(f.x.par_iter().zip(f.y.par_iter()))
+        .enumerate()
+        .map(|(i, ((vx, vy), (x, y)))| {
+            if kind[i] != fluid {
+                return (0, 0.0);
+            }
+            match nearest_wall(dom, bodies, [*x, *y]) {
+                Some((dist, n)) if dist < 0.0 => {
+                    let un = *vx * n[0] + *vy * n[1];
+                    if un < 0.0 {
+                        *vx -= un * n[0];
+                        *vy -= un * n[1];
+                        (1, -dist)
+                    } else {
+                        (0, -dist)
+                    }
+                }
+                _ => (0, 0.0),
+            }
+        })
+        .reduce(|| (0, 0.0), |a, b| (a.0 + b.0, a.1.max(b.1)))
 }

@@ -170,14 +170,14 @@ fn main() -> ExitCode {
                     let s = &r.summary;
                     println!(
                         "{}: {} fluid + {} wall particles, {} steps to t = {:.6}, {:.1} s, {:.3e} particle-steps/s on {} threads → {}",
-                        s["case"].as_str().unwrap_or(""),
-                        s["particles"],
-                        s["wall_particles"],
-                        s["steps"],
-                        s["t_end"].as_f64().unwrap_or(0.0),
-                        s["wall_seconds"].as_f64().unwrap_or(0.0),
-                        s["particle_steps_per_second"].as_f64().unwrap_or(0.0),
-                        s["threads"],
+                        s.case,
+                        s.particles,
+                        s.wall_particles,
+                        s.steps,
+                        s.t_end,
+                        s.wall_seconds,
+                        s.particle_steps_per_second,
+                        s.threads,
                         r.out.display()
                     );
                     ExitCode::SUCCESS

@@ -238,11 +238,6 @@ pub fn wrap_coordinate(v: f64, lo: f64, period: f64) -> f64 {
 mod tests {
     use super::*;
 
-    fn lcg(s: &mut u64) -> f64 {
-        *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (*s >> 11) as f64 / (1u64 << 53) as f64
-    }
-
     fn brute(x: &[f64], y: &[f64], xi: f64, yi: f64, r2max: f64, per: [Option<f64>; 2]) -> Vec<usize> {
         let mut v = Vec::new();
         for j in 0..x.len() {
@@ -262,14 +257,14 @@ mod tests {
     }
 
     fn check(periodic: [bool; 2]) {
-        let mut s = 7u64;
+        let mut s = crate::random::Lcg(7);
         let (lo, hi) = ([-0.3, 0.0], [1.7, 1.2]);
         let support = 0.2;
         let mut g = CellGrid::new(lo, hi, support, periodic).unwrap();
         let (mut x, mut y) = (Vec::new(), Vec::new());
         for _ in 0..3000 {
-            x.push(lo[0] + (hi[0] - lo[0]) * lcg(&mut s));
-            y.push(lo[1] + (hi[1] - lo[1]) * lcg(&mut s));
+            x.push(lo[0] + (hi[0] - lo[0]) * s.next());
+            y.push(lo[1] + (hi[1] - lo[1]) * s.next());
         }
         // particles exactly on cell edges and on the box edges
         for k in 0..=10 {
@@ -291,7 +286,7 @@ mod tests {
         }
         // query points that are not indexed (as a wall particle querying fluid)
         for _ in 0..500 {
-            let (qx, qy) = (lo[0] + (hi[0] - lo[0]) * lcg(&mut s), lo[1] + (hi[1] - lo[1]) * lcg(&mut s));
+            let (qx, qy) = (lo[0] + (hi[0] - lo[0]) * s.next(), lo[1] + (hi[1] - lo[1]) * s.next());
             let mut got = Vec::new();
             g.for_each_near(&x, &y, qx, qy, support * support, |j, _, _, _| got.push(j));
             got.sort();
@@ -427,11 +422,8 @@ mod list_tests {
 
     #[test]
     fn list_matches_grid() {
-        let mut s = 3u64;
-        let mut rnd = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut s = crate::random::Lcg(3);
+        let mut rnd = || s.next();
         for periodic in [[false, false], [true, true]] {
             let mut g = CellGrid::new([0.0, 0.0], [1.0, 1.0], 0.11, periodic).unwrap();
             let x: Vec<f64> = (0..2000).map(|_| rnd()).collect();

@@ -135,13 +135,37 @@ impl std::fmt::Display for Num {
     }
 }
 
+/// `series.csv` in memory: its columns and its rows, as written (the run's metrics are computed
+/// from it, not re-read from the file).
+#[derive(Clone, Debug, Default)]
+pub struct Series {
+    pub columns: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Series {
+    /// The series of a CSV text as `write_series` writes it (a value that does not parse is NaN).
+    pub fn parse(text: &str) -> Series {
+        let mut lines = text.lines();
+        let columns: Vec<String> = lines.next().unwrap_or("").split(',').map(str::to_string).collect();
+        let rows = lines.map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).filter(|r: &Vec<f64>| r.len() == columns.len()).collect();
+        Series { columns, rows }
+    }
+
+    /// Index of the column `name`.
+    pub fn column(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c == name)
+    }
+}
+
 /// The run directory and its files.
 pub struct RunOutput {
     pub dir: PathBuf,
     frames: Vec<(f64, String)>,
     series: Option<BufWriter<fs::File>>,
-    columns: Vec<String>,
     rows: usize,
+    /// The rows written (and, resumed, the rows kept from the file).
+    data: Series,
     /// Reopened for a resumed run: the next row's columns are checked against the file's once
     /// (`migrate_series`).
     reopened: bool,
@@ -194,7 +218,7 @@ impl RunOutput {
         }
         let frames = dir.join("frames");
         fs::create_dir_all(&frames).map_err(|e| format!("cannot create {}: {e}", frames.display()))?;
-        Ok(RunOutput { dir: dir.to_path_buf(), frames: Vec::new(), series: None, columns: Vec::new(), rows: 0, reopened: false })
+        Ok(RunOutput { dir: dir.to_path_buf(), frames: Vec::new(), series: None, rows: 0, data: Series::default(), reopened: false })
     }
 
     /// Flushes `series.csv` to the disk (before a checkpoint that counts its rows is committed).
@@ -231,10 +255,14 @@ impl RunOutput {
         }
         write_atomic(&path, new.as_bytes(), true)?;
         let w = BufWriter::new(fs::OpenOptions::new().append(true).open(&path).map_err(named(&path))?);
-        let columns = header.split(',').map(str::to_string).collect();
-        let out = RunOutput { dir: dir.to_path_buf(), frames, series: Some(w), columns, rows, reopened: true };
+        let out = RunOutput { dir: dir.to_path_buf(), frames, series: Some(w), rows, data: Series::parse(&new), reopened: true };
         out.write_pvd()?;
         Ok(out)
+    }
+
+    /// `series.csv` as written so far.
+    pub fn series(&self) -> &Series {
+        &self.data
     }
 
     /// Rows of `series.csv` written so far.
@@ -274,19 +302,20 @@ impl RunOutput {
         let path = self.dir.join("series.csv");
         if self.series.is_none() {
             let mut w = BufWriter::new(fs::File::create(&path).map_err(named(&path))?);
-            self.columns = row.iter().map(|(k, _)| k.to_string()).collect();
-            writeln!(w, "{}", self.columns.join(",")).map_err(named(&path))?;
+            self.data.columns = row.iter().map(|(k, _)| k.to_string()).collect();
+            writeln!(w, "{}", self.data.columns.join(",")).map_err(named(&path))?;
             self.series = Some(w);
         }
         let same = |cols: &[String]| row.len() == cols.len() && row.iter().zip(cols).all(|((k, _), c)| k == c);
-        if std::mem::take(&mut self.reopened) && !same(&self.columns) {
+        if std::mem::take(&mut self.reopened) && !same(&self.data.columns) {
             self.migrate_series(row)?;
         }
-        debug_assert!(same(&self.columns), "series.csv columns changed within a run");
+        debug_assert!(same(&self.data.columns), "series.csv columns changed within a run");
         let w = self.series.as_mut().unwrap();
         let line: Vec<String> = row.iter().map(|(_, v)| format!("{}", Num(*v))).collect();
         writeln!(w, "{}", line.join(",")).and_then(|_| w.flush()).map_err(named(&path))?;
         self.rows += 1;
+        self.data.rows.push(row.iter().map(|(_, v)| *v).collect());
         Ok(())
     }
 
@@ -296,7 +325,7 @@ impl RunOutput {
     /// A column of the file that this version no longer writes is an error (it would be lost).
     fn migrate_series(&mut self, row: &[(&str, f64)]) -> io::Result<()> {
         let names: Vec<String> = row.iter().map(|(k, _)| k.to_string()).collect();
-        let lost: Vec<&str> = self.columns.iter().filter(|c| !names.contains(c)).map(String::as_str).collect();
+        let lost: Vec<&str> = self.data.columns.iter().filter(|c| !names.contains(c)).map(String::as_str).collect();
         let path = self.dir.join("series.csv");
         if !lost.is_empty() {
             return Err(io::Error::new(io::ErrorKind::InvalidData, format!("{} has the columns {lost:?}, which this version does not write; resume with the version that wrote it", path.display())));
@@ -305,7 +334,7 @@ impl RunOutput {
             w.flush().map_err(named(&path))?;
         }
         let text = fs::read_to_string(&path).map_err(named(&path))?;
-        let map: Vec<Option<usize>> = names.iter().map(|n| self.columns.iter().position(|c| c == n)).collect();
+        let map: Vec<Option<usize>> = names.iter().map(|n| self.data.columns.iter().position(|c| c == n)).collect();
         let mut new = names.join(",") + "\n";
         for l in text.lines().skip(1) {
             let old: Vec<&str> = l.split(',').collect();
@@ -315,13 +344,17 @@ impl RunOutput {
         }
         write_atomic(&path, new.as_bytes(), true)?;
         let w = BufWriter::new(fs::OpenOptions::new().append(true).open(&path).map_err(named(&path))?);
-        let added: Vec<&str> = names.iter().filter(|n| !self.columns.contains(n)).map(String::as_str).collect();
+        let added: Vec<&str> = names.iter().filter(|n| !self.data.columns.contains(n)).map(String::as_str).collect();
         if added.is_empty() {
             eprintln!("series.csv: its columns are put in this version's order");
         } else {
             eprintln!("series.csv: the rows before the checkpoint gain the columns this version adds ({}), as nan", added.join(", "));
         }
-        self.columns = names;
+        for r in self.data.rows.iter_mut() {
+            let moved: Vec<f64> = map.iter().map(|k| k.map_or(f64::NAN, |k| r[k])).collect();
+            *r = moved;
+        }
+        self.data.columns = names;
         self.series = Some(w);
         Ok(())
     }
@@ -338,7 +371,7 @@ impl RunOutput {
         write_atomic(&self.dir.join(name), s.as_bytes(), true)
     }
 
-    pub fn write_summary(&self, summary: &serde_json::Value) -> io::Result<()> {
+    pub fn write_summary<T: serde::Serialize>(&self, summary: &T) -> io::Result<()> {
         write_atomic(&self.dir.join("summary.json"), (serde_json::to_string_pretty(summary).unwrap() + "\n").as_bytes(), true)
     }
 

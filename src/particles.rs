@@ -49,7 +49,7 @@ impl Particles {
     /// Kinetic, potential (−m g·r) and elastic (eq. 4) energy of particle i: the terms of
     /// `diagnostics::totals`, and of what leaves through an open side.
     #[inline]
-    pub fn energies(&self, i: usize, gravity: [f64; 2], eos: &crate::scheme::eos::Eos) -> [f64; 3] {
+    pub fn energies(&self, i: usize, gravity: [f64; 2], eos: &crate::eos::Eos) -> [f64; 3] {
         let m = self.mass[i];
         let u2 = self.vx[i] * self.vx[i] + self.vy[i] * self.vy[i];
         [0.5 * m * u2, -m * (gravity[0] * self.x[i] + gravity[1] * self.y[i]), eos.elastic_energy(m, self.rho[i])]

@@ -6,24 +6,15 @@
 //! keeps the particle's volume m/ρ of the layout. The clock starts at the source's time.
 
 use crate::case::Case;
-use crate::checkpoint;
+use crate::checkpoint::{self, Origin};
+use crate::eos::Eos;
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
 use crate::operators::{shepard, Source};
 use crate::particles::Particles;
 use crate::scene::Scene;
-use crate::scheme::eos::Eos;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use std::path::Path;
-
-/// Where an initialised run started: the source directory, its checkpoint time and spacing.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct Origin {
-    pub dir: String,
-    pub t: f64,
-    pub dx: f64,
-}
 
 /// Sets velocity, pressure, temperature (if `to` carries one), density and mass of every
 /// particle of `to` from the particles of `src` (indexed by `grid`) seen through `k`. Err names
@@ -87,5 +78,12 @@ pub fn from_run(dir: &Path, case: &Case, scene: &mut Scene) -> Result<Origin, St
     src.rebuild_fluid_grid().map_err(fail)?;
     interpolate(&src.fluid, &src.fluid_grid, &src.kernel, &mut scene.fluid, &scene.eos).map_err(fail)?;
     scene.t = st.t;
-    Ok(Origin { dir: dir.display().to_string(), t: st.t, dx: src_case.numerics.dx })
+    Ok(Origin { dir: shown_path(dir), t: st.t, dx: src_case.numerics.dx })
+}
+
+/// `dir` as given, or relative to the working directory when it is an absolute path below it
+/// (so that a run made inside a repository names no machine path).
+fn shown_path(dir: &Path) -> String {
+    let below = std::env::current_dir().ok().and_then(|cwd| dir.strip_prefix(cwd).ok().map(Path::to_path_buf));
+    below.filter(|p| !p.as_os_str().is_empty()).unwrap_or_else(|| dir.to_path_buf()).display().to_string()
 }

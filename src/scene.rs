@@ -3,11 +3,11 @@
 use crate::boundary::open::OpenBoundaries;
 use crate::boundary::walls::Walls;
 use crate::case::{Case, InitialFlow, Side};
+use crate::eos::Eos;
 use crate::geometry::{lattice, rings, BodyShape};
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
 use crate::particles::{Kind, Particle, Particles};
-use crate::scheme::eos::Eos;
 use std::f64::consts::PI;
 
 pub struct Scene {
@@ -86,7 +86,7 @@ impl Scene {
             } else if d.walls.contains(&s) {
                 t + margin
             } else if open.is_some() && matches!(s, Side::Left | Side::Right) {
-                OpenBoundaries::depth(case, s) + margin
+                case.buffer_depth(s) + margin
             } else {
                 margin
             }

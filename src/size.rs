@@ -52,7 +52,7 @@ impl Size {
             .iter()
             .map(|s| {
                 // bottom and top walls run on under the open-boundary buffers
-                let buffers = crate::boundary::open::OpenBoundaries::depth(c, Side::Left) + crate::boundary::open::OpenBoundaries::depth(c, Side::Right);
+                let buffers = c.buffer_depth(Side::Left) + c.buffer_depth(Side::Right);
                 let len = if matches!(s, Side::Left | Side::Right) { d.height } else { d.width + buffers };
                 (len / dx + 2.0 * layers) * layers
             })

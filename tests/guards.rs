@@ -94,7 +94,7 @@ fn measure(g: &Guard, rules: &dyn Fn(&str) -> Option<Rule>) -> Measured {
     let report = thermosph::run::run(&case, &opts(&dir)).unwrap_or_else(|e| panic!("{}: {e}", g.scene));
     let series = std::fs::read_to_string(report.out.join("series.csv")).unwrap();
     let mut observables = Vec::new();
-    for (k, v) in report.summary["metrics"].as_object().unwrap() {
+    for (k, v) in report.summary.json()["metrics"].as_object().unwrap() {
         let Some(x) = v.as_f64() else { continue }; // null (not measured) and input echoes (arrays)
         let name = format!("metrics.{k}");
         let rule = rules(&name).unwrap_or(if v.is_u64() || v.is_i64() {
@@ -123,7 +123,7 @@ fn measure(g: &Guard, rules: &dyn Fn(&str) -> Option<Rule>) -> Measured {
         };
         observables.push(Observable { name, rule, values });
     }
-    Measured { steps: report.summary["steps"].as_u64().unwrap(), t: column(&series, "t"), observables }
+    Measured { steps: report.summary.json()["steps"].as_u64().unwrap(), t: column(&series, "t"), observables }
 }
 
 fn max_abs(v: &[f64]) -> f64 {

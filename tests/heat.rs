@@ -48,7 +48,7 @@ fn slab_adiabatic_exact(x: f64, t: f64, l: f64, kappa: f64) -> f64 {
 }
 
 /// Relative L2 errors of θ at the given times for a slab case.
-fn slab_errors(case: &Case, times: &[f64], exact: &dyn Fn(f64, f64) -> f64) -> (Vec<f64>, serde_json::Value) {
+fn slab_errors(case: &Case, times: &[f64], exact: &(dyn Fn(f64, f64) -> f64 + Sync)) -> (Vec<f64>, serde_json::Value) {
     let (t1, t0) = (case.domain.wall_temperature[&Side::Left], 300.0);
     let dir = tempfile::tempdir().unwrap();
     let mut errors = Vec::new();
@@ -61,7 +61,7 @@ fn slab_errors(case: &Case, times: &[f64], exact: &dyn Fn(f64, f64) -> f64) -> (
     })
     .unwrap();
     assert_eq!(errors.len(), times.len());
-    (errors, rep.summary)
+    (errors, rep.summary.json())
 }
 
 /// The shipped slab (L/Δx = 40) within 1% of the series solution at t = 1 and 5, and the error
@@ -230,7 +230,7 @@ fn heat_disk_matches_radial_conduction() {
     })
     .unwrap();
     assert_eq!(checked, 3);
-    check_conservation(&rep.summary, "heat_disk");
+    check_conservation(&rep.summary.json(), "heat_disk");
 }
 
 /// The steady linear profile between two Dirichlet walls is a fixed point of eq. 7 with the

@@ -1,7 +1,7 @@
 //! Heat at the dam breaks' Péclet numbers against exact answers (analysis/heat_problems.py has
 //! the same formulas, with the studies that run the whole ladders): a film on a floor suddenly
 //! hot, under a free surface, with the dam breaks' scheme; slug flow along a heated floor
-//! segment (`domain.heated_strip`).
+//! segment (`domain.heated_strip`); a free-slip cylinder in potential flow between walls.
 
 mod common;
 
@@ -118,4 +118,59 @@ fn slug_flow_heat_matches_the_thin_layer_answer() {
     let balance = ((hc[n] - hc[0]) - (supplied[n] + hin[n] - hout[n])) / supplied[n];
     eprintln!("heated_plate: heat balance error {balance:.2e} of the heat supplied");
     assert!(balance.abs() < 1e-3, "heat balance {balance}");
+}
+
+/// Mean Nu = Q/(π k ΔT) of the thin layer on a cylinder of radius R midway between free-slip
+/// walls H apart in a stream U: (4/π)√(Δφ/(πκ)), Δφ = 2U(R + (H/2π) sinh(2πR/H)) the potential
+/// between the stagnation points (analysis/heat_problems.py, `thin_layer_nu`; 17.798 for
+/// cases/heated_cylinder_potential.toml: `analysis/heat_problems.py exact`).
+fn thin_layer_nu(radius: f64, height: f64, u: f64, kappa: f64) -> f64 {
+    let dphi = 2.0 * u * (radius + height / (2.0 * PI) * (2.0 * PI * radius / height).sinh());
+    4.0 / PI * (dphi / (PI * kappa)).sqrt()
+}
+
+/// cases/heated_cylinder_potential.toml (Pe = 300) shortened to a 5 × 6 channel, the cylinder
+/// 2 D behind the inflow: the walls' images, and so the exact answer, are those of the
+/// shipped case (the inflow's uniform stream sits where the cylinder's disturbance has decayed
+/// to e^(−2π·2/6) ≈ 0.12 of its near value, itself R²/x² ≈ 0.06 U). The inflow ramp is 1.5
+/// quarter-wave periods 4W/c0 of the shorter channel (the case's reason), the mean Nu over the
+/// last 1.5 time units from 1.5 after the ramp. At D/Δx = 5 and 10 both lie below the exact
+/// answer (SPH's layer spans under a spacing here), the error shrinks with refinement
+/// (measured: −65.6% and −41.8%, order 0.65; the shipped case's ladder, D/Δx = 10, 20, falls
+/// at order 1.8: studies/heated_cylinder_potential), and the heat balance closes.
+#[test]
+fn cylinder_heat_approaches_the_thin_layer_answer() {
+    let mut c = shipped("heated_cylinder_potential");
+    let (k, rc) = material(&c);
+    let b = c.body[0].clone();
+    let u = c.open_boundary[0].velocity.unwrap()[0];
+    let exact = thin_layer_nu(0.5 * b.diameter.unwrap(), c.domain.height, u, k / rc);
+    let width = 5.0;
+    c.domain.width = width;
+    c.fluid[0].max[0] = width;
+    c.body[0].center = [2.0, b.center[1]];
+    let c0 = c.numerics.c0_factor * c.numerics.u_ref.unwrap();
+    let ramp = 1.5 * 4.0 * width / c0;
+    c.open_boundary[0].ramp_time = Some(ramp);
+    let t_stat = ramp + 1.5;
+    c.output.t_end = t_stat + 1.5;
+    let err: Vec<f64> = [5.0, 10.0]
+        .iter()
+        .map(|&n| {
+            let s = series_at(&c, b.diameter.unwrap() / n);
+            let (t, nu) = (column(&s, "t"), column(&s, "nu_mean"));
+            let last: Vec<f64> = t.iter().zip(&nu).filter(|(tt, _)| **tt >= t_stat - 1e-9).map(|(_, v)| *v).collect();
+            let mean = last.iter().sum::<f64>() / last.len() as f64;
+            let (hc, supplied, hin, hout) = (column(&s, "heat_content"), column(&s, "heat_supplied"), column(&s, "heat_in"), column(&s, "heat_out"));
+            let m = hc.len() - 1;
+            let balance = ((hc[m] - hc[0]) - (supplied[m] + hin[m] - hout[m])) / supplied[m];
+            eprintln!("heated_cylinder_potential, 5 × 6 channel, D/Δx = {n}: mean Nu {mean:.4} over t ≥ {t_stat}, exact {exact:.4}: {:+.2}%; heat balance {balance:.1e}", 100.0 * (mean / exact - 1.0));
+            assert!(balance.abs() < 1e-3, "D/Δx = {n}: heat balance {balance}");
+            mean / exact - 1.0
+        })
+        .collect();
+    let order = (err[0].abs() / err[1].abs()).log2();
+    eprintln!("heated_cylinder_potential: observed order {order:.2} between D/Δx = 5 and 10");
+    assert!(err[0] < 0.0 && err[1] < 0.0, "{err:?}");
+    assert!(order > 0.0, "the error does not shrink with refinement: {err:?}, order {order:.2}");
 }

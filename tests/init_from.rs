@@ -6,13 +6,13 @@ mod common;
 use common::shipped;
 use std::path::{Path, PathBuf};
 use thermosph::case::Case;
+use thermosph::eos::Eos;
 use thermosph::kernel::Kernel;
 use thermosph::neighbours::CellGrid;
 use thermosph::particles::{Kind, Particle, Particles};
 use thermosph::remap;
 use thermosph::run::{init_from, resume, run, RunOptions};
 use thermosph::scene::Scene;
-use thermosph::scheme::eos::Eos;
 
 fn opts(dir: &Path) -> RunOptions {
     RunOptions { out: dir.to_path_buf(), progress: false, overwrite: false }
@@ -70,7 +70,7 @@ fn uniform_stream_initialised_at_half_the_spacing() {
     // (a)
     let mut s = Scene::new(&fine).unwrap();
     let origin = remap::from_run(&src, &fine, &mut s).unwrap();
-    assert_eq!(origin, remap::Origin { dir: src.display().to_string(), t: st.t, dx: 0.05 });
+    assert_eq!(origin, thermosph::checkpoint::Origin { dir: src.display().to_string(), t: st.t, dx: 0.05 });
     assert_eq!(s.t, st.t);
     let f = &s.fluid;
     for i in 0..f.len() {
@@ -125,9 +125,9 @@ fn uniform_stream_initialised_at_half_the_spacing() {
     let series = read(&out, "series.csv");
     let t0: f64 = series.lines().nth(1).unwrap().split(',').next().unwrap().parse().unwrap();
     assert_eq!(t0, st.t, "the first row is not at t_src");
-    let o = &rep.summary["initialised_from"];
+    let o = &rep.summary.json()["initialised_from"];
     assert_eq!((o["t"].as_f64(), o["dx"].as_f64(), o["dir"].as_str()), (Some(st.t), Some(0.05), Some(src.to_str().unwrap())));
-    assert_eq!(rep.summary["t_end"].as_f64(), Some(0.1));
+    assert_eq!(rep.summary.json()["t_end"].as_f64(), Some(0.1));
     assert_eq!(Case::parse(&read(&out, "case.toml")).unwrap().numerics.dx, 0.025);
     // the open boundaries' mass counters start at 0 at t_src
     let head: Vec<&str> = series.lines().next().unwrap().split(',').collect();
@@ -233,12 +233,12 @@ fn resumed_initialised_run_matches() {
         let f = format!("frames/frame_{k:05}.vtu");
         assert!(read(&a, &f) == read(&b, &f), "{f} differs");
     }
-    assert_eq!(ra.summary["steps"], rb.summary["steps"]);
-    assert_eq!(ra.summary["metrics"], rb.summary["metrics"]);
-    assert_eq!(ra.summary["initialised_from"], rb.summary["initialised_from"]);
+    assert_eq!(ra.summary.json()["steps"], rb.summary.json()["steps"]);
+    assert_eq!(ra.summary.json()["metrics"], rb.summary.json()["metrics"]);
+    assert_eq!(ra.summary.json()["initialised_from"], rb.summary.json()["initialised_from"]);
     // the statistics cover the second half of the run's own segment [0.3, 0.6]: from the first
     // row at or after 0.45 (the rule for a run from t = 0 would start at the row t = 0.3)
-    let from = ra.summary["metrics"]["statistics_from"].as_f64().unwrap();
+    let from = ra.summary.json()["metrics"]["statistics_from"].as_f64().unwrap();
     assert!((from - 0.5).abs() < 1e-9, "statistics from {from}");
 }
 

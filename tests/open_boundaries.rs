@@ -217,6 +217,75 @@ fn extrapolation_is_exact_for_fields_along_the_interface() {
     assert!(checked[0] > 20 && checked[1] > 20, "{checked:?}");
 }
 
+/// No wall pressure acts on an outflow buffer particle (its rates are cleared): the
+/// extrapolated velocity alone moves it. One nearer a side wall than the first lattice row
+/// (Δx/2) must take no velocity toward that wall, else it sinks into the wall (a buffer particle
+/// of heated_cylinder_potential at D/Δx = 20 reached 0.58Δx inside the floor); elsewhere the
+/// extrapolation is unchanged (exact for a uniform field).
+#[test]
+fn outflow_buffer_next_to_a_wall_moves_no_closer_to_it() {
+    let case = shipped("uniform_stream");
+    let (dx, w, hgt) = (case.numerics.dx, case.domain.width, case.domain.height);
+    for vy in [-0.3, 0.3] {
+        let mut s = Scene::new(&case).unwrap();
+        let f = &mut s.fluid;
+        for i in 0..f.len() {
+            if f.kind[i] == Kind::Fluid as u8 {
+                f.vy[i] = vy;
+            } else if f.x[i] > w && f.y[i] < dx {
+                f.y[i] = 0.3 * dx; // the outflow's first rows, moved towards the floor and ceiling
+            } else if f.x[i] > w && f.y[i] > hgt - dx {
+                f.y[i] = hgt - 0.3 * dx;
+            }
+        }
+        let mut sc = Scheme::new(&s);
+        sc.evaluate(&mut s, true).unwrap();
+        let f = &s.fluid;
+        let mut held = 0;
+        for i in (0..f.len()).filter(|&i| f.kind[i] == Kind::Buffer as u8 && f.x[i] > w) {
+            let towards_wall = (f.y[i] < 0.5 * dx && vy < 0.0) || (f.y[i] > hgt - 0.5 * dx && vy > 0.0);
+            if towards_wall {
+                assert_eq!(f.vy[i], 0.0, "vy = {vy}: buffer particle at ({}, {}) moves towards the wall", f.x[i], f.y[i]);
+                held += 1;
+            } else {
+                assert!((f.vy[i] - vy).abs() < 1e-12, "vy = {vy}: buffer particle at ({}, {}) has {}", f.x[i], f.y[i], f.vy[i]);
+            }
+        }
+        assert_eq!(held, case.buffer_layers(1), "vy = {vy}: one row of the outflow held");
+    }
+}
+
+/// A buffer particle behind a wall stops the run with a diagnosis that names it as a buffer
+/// particle, not as fluid.
+#[test]
+fn a_buffer_particle_inside_a_wall_is_named_as_such() {
+    let case = shipped("uniform_stream");
+    let mut s = Scene::new(&case).unwrap();
+    let (w, dx) = (case.domain.width, case.numerics.dx);
+    let f = &mut s.fluid;
+    let i = (0..f.len()).find(|&i| f.kind[i] == Kind::Buffer as u8 && f.x[i] > w && f.y[i] < dx).unwrap();
+    f.y[i] = -0.6 * dx;
+    let e = thermosph::diagnostics::check_health(&s).unwrap_err();
+    assert!(e.contains(&format!("open-boundary buffer particle {i} entered a wall")), "{e}");
+}
+
+/// The corrected shifted temperature (`numerics.shifting_temperature = "corrected"`) acts on
+/// fluid particles only: a buffer particle has no shift and no temperature range (its rates are
+/// cleared), and the fluid entering through the inflow must keep the inflow's temperature. The
+/// potential-flow cylinder (heat, inflow at 300, body at 1000) at D/Δx = 5 to t = 1: every
+/// temperature stays within [300, 1000].
+#[test]
+fn corrected_shifted_temperature_leaves_the_buffers_alone() {
+    let mut c = shipped("heated_cylinder_potential");
+    c.numerics.dx = 0.2;
+    c.numerics.shifting_temperature = thermosph::case::ShiftedTemperature::Corrected;
+    c.output.t_end = 1.0;
+    let dir = tempfile::tempdir().unwrap();
+    let rep = thermosph::run::run(&c, &opts(&dir)).unwrap();
+    let v = rep.summary.metrics.heat.expect("heat metrics").max_temperature_bound_violation;
+    assert!(v < 1e-9, "temperatures left [300, 1000] by {v}");
+}
+
 /// The buffers are refilled and trimmed only when the neighbour lists are rebuilt (module
 /// open). At the start of every step, after the particles changed kind at the interfaces, each
 /// inflow row must still be one lattice row (spacing Δx, the first particle within Δx of the
@@ -270,7 +339,7 @@ fn buffers_between_refills_cover_the_support() {
         integ.step(&mut s, &mut sc, dt).unwrap();
         steps += 1;
     }
-    eprintln!("{steps} steps, {} list builds; step starts with rows awaiting their refill: {short_rows} (row·steps), with particles past the outflow's end: {past_end}", sc.list_builds);
+    eprintln!("{steps} steps, {} list builds; step starts with rows awaiting their refill: {short_rows} (row·steps), with particles past the outflow's end: {past_end}", sc.lists.builds);
     // the deferred states were met
     assert!(short_rows > 0 && past_end > 0, "rows {short_rows}, past the end {past_end}");
 }

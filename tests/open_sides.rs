@@ -57,7 +57,7 @@ fn fluid_past_an_open_side_is_removed_and_counted() {
     let case = rising_block("open_sides = [\"top\"]");
     let tmp = tempfile::tempdir().unwrap();
     let rep = run(&case, &opts(tmp.path())).unwrap();
-    let m = &rep.summary["metrics"];
+    let m = &rep.summary.json()["metrics"];
     let n = m["escaped_particles"].as_u64().unwrap();
     let per_row = 20;
     eprintln!("escaped {n} particles, mass balance {}", m["mass_balance_error_relative"]);

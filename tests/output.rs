@@ -96,3 +96,28 @@ fn interior_kernel_sum_is_the_lattice_sum_at_the_start() {
     assert!((row[col] - lattice).abs() < 1e-12, "{} vs lattice {lattice}", row[col]);
     assert!((lattice - 1.0).abs() < 2e-3, "lattice sum {lattice}");
 }
+
+/// The outputs do not depend on the thread count, to the bit: the heated dam break past the
+/// cylinder (free surface, bodies, heat, shifting, loads) on 1 and on 3 worker threads gives the
+/// same series.csv and frames (every parallel sum is reduced in a fixed order).
+#[test]
+fn outputs_do_not_depend_on_the_thread_count() {
+    let mut case = thermosph::run::load_case("dam_break_cylinder").unwrap();
+    case.numerics.dx = 0.04;
+    case.output.t_end = 0.1;
+    let run_on = |threads: usize| {
+        let dir = tempfile::tempdir().unwrap();
+        let opts = thermosph::run::RunOptions { out: dir.path().join("run"), progress: false, overwrite: false };
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| thermosph::run::run(&case, &opts)).unwrap();
+        let read = |name: &str| std::fs::read(opts.out.join(name)).unwrap();
+        let mut frames: Vec<_> = std::fs::read_dir(opts.out.join("frames")).unwrap().map(|e| e.unwrap().path()).collect();
+        frames.sort();
+        (read("series.csv"), frames.iter().map(|f| std::fs::read(f).unwrap()).collect::<Vec<_>>())
+    };
+    let (s1, f1) = run_on(1);
+    let (s3, f3) = run_on(3);
+    assert!(f1.len() >= 2, "expected frames at the start and the end");
+    assert!(s1 == s3, "series.csv differs between 1 and 3 threads");
+    assert!(f1 == f3, "frames differ between 1 and 3 threads");
+}

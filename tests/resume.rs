@@ -35,8 +35,8 @@ fn resumed_run_matches_uninterrupted_run() {
     assert_eq!(read(&a, "frames.pvd"), read(&b, "frames.pvd"));
     same_frames(&a, &b);
     let sa: serde_json::Value = serde_json::from_str(&read(&a, "summary.json")).unwrap();
-    assert_eq!(sa["steps"], rep.summary["steps"]);
-    assert_eq!(sa["metrics"], rep.summary["metrics"]);
+    assert_eq!(sa["steps"], rep.summary.json()["steps"]);
+    assert_eq!(sa["metrics"], rep.summary.json()["metrics"]);
     // a different case cannot resume this run
     let mut other = full.clone();
     other.numerics.delta = 0.05;
@@ -95,7 +95,7 @@ fn resumed_heat_through_the_buffers() {
     let (_tmp, a, b, rep) = whole_and_resumed(&full, 0.3);
     assert_eq!(read(&a, "series.csv"), read(&b, "series.csv"), "series.csv differs");
     let sa: serde_json::Value = serde_json::from_str(&read(&a, "summary.json")).unwrap();
-    assert_eq!(sa["metrics"], rep.summary["metrics"]);
+    assert_eq!(sa["metrics"], rep.summary.json()["metrics"]);
     assert!(sa["metrics"]["heat_advected_in"].as_f64().unwrap() < 0.0);
     assert!(sa["metrics"]["heat_balance_error_relative"].as_f64().unwrap().abs() < 1e-2);
     // the same stop, its checkpoint stripped of the counters as an older version wrote it
@@ -107,7 +107,7 @@ fn resumed_heat_through_the_buffers() {
     assert!(j.as_object_mut().unwrap().remove("open_mt").is_some());
     std::fs::write(c.join("checkpoint.json"), serde_json::to_string(&j).unwrap()).unwrap();
     let rc = resume(&full, &opts(&c), &mut |_, _| {}).unwrap();
-    let m = &rc.summary["metrics"];
+    let m = &rc.summary.json()["metrics"];
     assert!(m["heat_advected_in"].is_null() && m["heat_balance_error_relative"].is_null(), "{m}");
     assert_eq!(m["heat_content_change"], sa["metrics"]["heat_content_change"]);
 }
@@ -225,7 +225,7 @@ fn kill_between_the_checkpoint_files() {
             std::fs::copy(c.join("checkpoint.json"), d.join("checkpoint.json.tmp")).unwrap();
         }
         let rep = resume(&full, &opts(&d), &mut |_, _| {}).unwrap();
-        assert_eq!(rep.summary["status"], "ok");
+        assert_eq!(rep.summary.json()["status"], "ok");
         assert_eq!(read(&a, "series.csv"), read(&d, "series.csv"), "series.csv differs");
         assert_eq!(read(&a, "frames.pvd"), read(&d, "frames.pvd"));
         for k in 0..5 {

@@ -6,6 +6,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use thermosph::case::Case;
+use thermosph::random::Lcg;
 use thermosph::scene::Scene;
 use thermosph::scheme::{shifting, Scheme};
 
@@ -47,9 +48,9 @@ interval = 1.0
     Scene::new(&Case::parse(&text).unwrap()).unwrap()
 }
 
-fn lcg(s: &mut u64) -> f64 {
-    *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-    (*s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+/// Uniform in [−½, ½).
+fn lcg(s: &mut Lcg) -> f64 {
+    s.next() - 0.5
 }
 
 /// dρ/dt of the scene at rest with the terms its case switches on (one term at a time here:
@@ -63,7 +64,7 @@ fn density_rate(s: &mut Scene) -> Vec<f64> {
 #[test]
 fn delta_term_damps_noise() {
     let mut s = block(true, "delta_sph = true");
-    let mut seed = 1;
+    let mut seed = Lcg(1);
     let rho0 = s.eos.rho0;
     for i in 0..s.fluid.len() {
         s.fluid.rho[i] = rho0 * (1.0 + 1e-3 * lcg(&mut seed));
@@ -334,7 +335,7 @@ interval = 1.0
     // after it, and the positions and temperatures before it
     let one_step = |mode: &str, seed: u64, field: &dyn Fn(f64, f64) -> f64| {
         let mut s = Scene::new(&Case::parse(&text(mode)).unwrap()).unwrap();
-        let mut seed = seed;
+        let mut seed = Lcg(seed);
         let dx = s.dx;
         for i in 0..s.fluid.len() {
             s.fluid.x[i] += 0.1 * dx * lcg(&mut seed);
@@ -426,4 +427,176 @@ fn isothermal_shift_keeps_the_push_off_a_wall() {
     assert!(close(shifting::along_isotherms(d, grad, 0.0, Some([1.0, 0.0])), [0.3, 0.0]));
     // no gradient, no change
     assert!(close(shifting::along_isotherms(d, [0.0, 0.0], 1.0, None), d));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Artificial viscosity, eqs. 10–11, through the term the scheme composes
+// ---------------------------------------------------------------------------------------------
+
+mod artificial_viscosity {
+    use thermosph::kernel::Kernel;
+    use thermosph::scheme::loads::Load;
+    use thermosph::scheme::momentum::ArtificialViscosity;
+    use thermosph::scheme::pair::{FluidSide, GhostSide, Pair, PairTerm, Particle, Sums};
+
+    const ALPHA: f64 = 0.03;
+    const C0: f64 = 20.0;
+    const RHO0: f64 = 1000.0;
+
+    fn particle(i: usize, rho: f64, u: [f64; 2], mass: f64, fs: bool) -> Particle {
+        Particle { i, rho, inv_rho: 1.0 / rho, p: 0.0, u, mass, fs }
+    }
+
+    /// The acceleration the term gives i from j (fluid pair), `(dx, dy) = r_i − r_j`.
+    fn fluid_pair(av: &ArtificialViscosity, k: &Kernel, i: &Particle, j: &Particle, r: [f64; 2]) -> [f64; 2] {
+        let side = FluidSide { u: j.u, p: 0.0, vol: j.mass / j.rho, rho: j.rho, grad_rho: [0.0; 2], fs: j.fs };
+        let mut s = Sums::default();
+        let pair = Pair::new(k, k.eta2(), r[0], r[1], r[0] * r[0] + r[1] * r[1]);
+        av.fluid(i, &av.own(i), j.i, &side, &pair, &mut s);
+        [s.rates.ax, s.rates.ay]
+    }
+
+    /// Eq. 10–11 by hand: `(α c0 h ρ0/ρ_i) π_ij ∇_i W_ij V_j`, `π_ij = (u_j − u_i)·(r_j − r_i)/(r² + η²)`.
+    fn formula(k: &Kernel, i: &Particle, j: &Particle, r: [f64; 2]) -> [f64; 2] {
+        let r2 = r[0] * r[0] + r[1] * r[1];
+        let gf = k.grad_factor(r2.sqrt());
+        let pi = -((j.u[0] - i.u[0]) * r[0] + (j.u[1] - i.u[1]) * r[1]) / (r2 + k.eta2());
+        let c = ALPHA * C0 * k.h * RHO0 / i.rho * pi * gf * j.mass / j.rho;
+        [c * r[0], c * r[1]]
+    }
+
+    fn setup() -> (Kernel, ArtificialViscosity) {
+        let k = Kernel::new(0.02);
+        (k, ArtificialViscosity { base: ALPHA * C0 * k.h * RHO0, eta2: k.eta2() })
+    }
+
+    /// A fluid pair: the formula of eqs. 10–11 where i or j is in F_s and zero where neither is;
+    /// equal and opposite forces (momentum kept); and the pair's power Σ m u·a equal to
+    /// `α c0 h ρ0 V_i V_j gf ((u_i − u_j)·r_ij)²/(r² + η²)` ≤ 0 — it removes kinetic energy,
+    /// on approaching and receding pairs alike (SPEC's form has no switch on fluid pairs).
+    #[test]
+    fn fluid_pairs_follow_the_formula_and_dissipate() {
+        let (k, av) = setup();
+        let r = [0.013, -0.007]; // r_i − r_j
+        for (ui, uj) in [([0.4, 0.1], [-0.6, 0.3]), ([-0.4, 0.1], [0.6, -0.3])] {
+            let approaching = (uj[0] - ui[0]) * r[0] + (uj[1] - ui[1]) * r[1] > 0.0;
+            let (vi, vj) = (4.1e-4, 3.9e-4);
+            for (fs_i, fs_j) in [(true, false), (false, true), (false, false)] {
+                let i = particle(0, 1003.0, ui, 1003.0 * vi, fs_i);
+                let j = particle(1, 998.0, uj, 998.0 * vj, fs_j);
+                let ai = fluid_pair(&av, &k, &i, &j, r);
+                let aj = fluid_pair(&av, &k, &j, &i, [-r[0], -r[1]]);
+                if !fs_i && !fs_j {
+                    assert_eq!((ai, aj), ([0.0; 2], [0.0; 2]), "AV acts away from F_s");
+                    continue;
+                }
+                let want = formula(&k, &i, &j, r);
+                for c in 0..2 {
+                    assert!((ai[c] - want[c]).abs() <= 1e-12 * want[c].abs(), "a_i {ai:?} against the formula {want:?}");
+                    assert!((i.mass * ai[c] + j.mass * aj[c]).abs() <= 1e-12 * (i.mass * ai[c]).abs(), "forces not opposite: {ai:?} {aj:?}");
+                }
+                let power = i.mass * (ui[0] * ai[0] + ui[1] * ai[1]) + j.mass * (uj[0] * aj[0] + uj[1] * aj[1]);
+                let r2 = r[0] * r[0] + r[1] * r[1];
+                let un = (ui[0] - uj[0]) * r[0] + (ui[1] - uj[1]) * r[1];
+                let expected = ALPHA * C0 * k.h * RHO0 * vi * vj * k.grad_factor(r2.sqrt()) * un * un / (r2 + k.eta2());
+                assert!(power < 0.0 && (power - expected).abs() <= 1e-10 * expected.abs(), "power {power} against {expected} (approaching: {approaching})");
+            }
+        }
+    }
+
+    /// A ghost pair: only a particle of F_s approaching the wall (against the wall's own
+    /// velocity) is braked, by the fluid pair's formula, and the ghost's load is the reaction
+    /// −m_i a_i; a receding particle, or one outside F_s, gets nothing and leaves no load.
+    #[test]
+    fn ghost_pairs_act_on_approach_only_and_load_the_wall() {
+        let (k, av) = setup();
+        let r = [0.004, 0.011]; // the particle above the ghost
+        let ghost = GhostSide { u: [0.1, 0.0], p: 0.0, vol: 4.0e-4, rho: 1000.0, u_visc: [0.0; 2] };
+        let pair = Pair::new(&k, k.eta2(), r[0], r[1], r[0] * r[0] + r[1] * r[1]);
+        for (u, fs) in [([0.2, -0.5], true), ([0.2, 0.5], true), ([0.2, -0.5], false)] {
+            let i = particle(0, 1001.0, u, 0.4, fs);
+            let (mut s, mut load) = (Sums::default(), Load::default());
+            av.ghost(&i, &av.own(&i), 0, &ghost, &pair, &mut s, &mut load);
+            let a = [s.rates.ax, s.rates.ay];
+            let approaching = (ghost.u[0] - u[0]) * r[0] + (ghost.u[1] - u[1]) * r[1] > 0.0;
+            if fs && approaching {
+                let j = particle(1, ghost.rho, ghost.u, ghost.vol * ghost.rho, false);
+                let want = formula(&k, &i, &j, r);
+                for c in 0..2 {
+                    assert!((a[c] - want[c]).abs() <= 1e-12 * want[c].abs(), "a {a:?} against {want:?}");
+                }
+                // braked: the relative normal velocity loses
+                assert!((a[0] - 0.0) * r[0] + a[1] * r[1] > 0.0, "not pushed off the wall: {a:?}");
+                assert_eq!([load.fx_viscous, load.fy_viscous], [-i.mass * a[0], -i.mass * a[1]]);
+            } else {
+                assert_eq!(a, [0.0; 2], "u = {u:?}, in F_s: {fs}");
+                assert_eq!(load, Load::default());
+            }
+        }
+    }
+}
+
+/// Two blocks of water meeting head on at ±1 m/s without gravity or viscosity: the
+/// mechanical energy (kinetic + elastic) the artificial viscosity removes. Without it the
+/// pair forces of eq. 6 are conservative, so the energy changes by the time integration's error
+/// alone; with α = 0.03 (eqs. 10–11: on pairs in F_s) the impact loses more than that, and more
+/// again when α is doubled.
+#[test]
+fn artificial_viscosity_removes_energy_from_colliding_blocks() {
+    let run = |alpha: f64| {
+        let text = format!(
+            r#"
+[case]
+name = "colliding_blocks"
+[domain]
+width = 1.0
+height = 0.5
+[[fluid]]
+min = [0.1, 0.15]
+max = [0.45, 0.35]
+velocity = [1.0, 0.0]
+[[fluid]]
+min = [0.55, 0.15]
+max = [0.9, 0.35]
+velocity = [-1.0, 0.0]
+[material]
+rho0 = 1000.0
+nu = 1.0e-6
+gravity = [0.0, 0.0]
+[numerics]
+dx = 0.01
+h_over_dx = 2.0
+c0 = 20.0
+alpha = {alpha}
+[physics]
+viscosity = false
+artificial_viscosity = {av}
+shifting = false
+delta_sph = false
+free_surface = true
+[output]
+t_end = 0.1
+interval = 0.1
+"#,
+            av = alpha > 0.0
+        );
+        let mut s = Scene::new(&Case::parse(&text).unwrap()).unwrap();
+        let mut sc = Scheme::new(&s);
+        let mut it = thermosph::integrator::Integrator::default();
+        let energy = |s: &Scene| {
+            let t = thermosph::diagnostics::totals(s);
+            t.kinetic_energy + t.elastic_energy
+        };
+        let e0 = energy(&s);
+        while s.t < 0.1 {
+            let dt = it.prepare(&mut s, &mut sc).unwrap();
+            it.step(&mut s, &mut sc, dt).unwrap();
+        }
+        (energy(&s) - e0) / e0
+    };
+    let (off, on, twice) = (run(0.0), run(0.03), run(0.06));
+    eprintln!("relative change of mechanical energy to t = 0.1 s: α = 0: {off:.3e}, 0.03: {on:.3e}, 0.06: {twice:.3e}");
+    // what AV removes stands out from the energy error of the run without it
+    assert!(off - on > off.abs(), "AV removed no energy beyond the integration's error: {on} against {off}");
+    assert!(twice < on, "doubling α should remove more: {twice} against {on}");
 }

@@ -183,9 +183,9 @@ fn pysph_dam_break_at_h_1_3_keeps_the_particles_out_of_the_walls() {
     case.output.frame_every = 0;
     let dir = tempfile::tempdir().unwrap();
     let report = run_observed(&case, &opts(&dir), &mut |_, _| {}).unwrap();
-    let m = &report.summary["metrics"];
+    let m = &report.summary.json()["metrics"];
     let depth = m["max_wall_penetration_dx"].as_f64().unwrap();
     eprintln!("dam_break_pysph, Δx = 0.06, h = 1.3Δx, t = 1 s: deepest particle {depth:.4} Δx behind a wall");
-    assert_eq!(report.summary["status"], "ok");
+    assert_eq!(report.summary.json()["status"], "ok");
     assert!(depth <= 0.1, "a particle reached {depth} Δx behind a wall");
 }

@@ -12,23 +12,13 @@
 // The checks index several parallel arrays of one particle set in one loop.
 #![allow(clippy::needless_range_loop)]
 
+mod common;
+use common::{e3, order};
 use std::f64::consts::PI;
 use std::fmt::Write;
 use thermosph::case::Case;
 use thermosph::operators::{self, Source};
 use thermosph::scene::Scene;
-
-fn e3(v: f64, floor: f64) -> String {
-    if v.abs() < floor {
-        format!("<{floor:.0e}")
-    } else {
-        format!("{v:.3e}")
-    }
-}
-
-fn order(coarse: f64, fine: f64) -> f64 {
-    (coarse / fine).log2()
-}
 
 /// Builds the scene and updates the ghosts from the fluid, as `Scheme::evaluate` does.
 /// Returns the scene and the fluid volumes.
@@ -325,6 +315,15 @@ fn at_wall(s: &Scene, vol: &[f64], fluid_field: &[f64], ghost_field: &[f64], tar
     interpolate(s, vol, fluid_field, ghost_field, wall_points()).iter().map(|v| (v - target).abs()).fold(0.0, f64::max)
 }
 
+/// Σ_j W V_j at a point over the sets `srcs` (the Shepard weight).
+fn kernel_sum(k: &thermosph::kernel::Kernel, x: f64, y: f64, srcs: &[Source]) -> f64 {
+    let mut s = 0.0;
+    for src in srcs {
+        src.for_each(k, x, y, |j, _, _, r2| s += k.w(r2.sqrt()) * src.vol[j]);
+    }
+    s
+}
+
 /// Share, at each point of `wall_points`, of the Shepard weight held by ghosts that see no
 /// fluid (the deepest layer, at depth 2h − Δx/2: its nearest fluid particle is exactly 2h away,
 /// where W = 0). Those ghosts keep the fallback of `Walls::update` (the wall's own velocity, T_w).
@@ -334,7 +333,7 @@ fn unreached_shares(s: &Scene, vol: &[f64]) -> Vec<f64> {
     let unreached: Vec<f64> = (0..w.len()).map(|i| if fluid_neighbours(s, i) == 0 { wvol[i] } else { 0.0 }).collect();
     let all = [Source { x: &s.fluid.x, y: &s.fluid.y, vol, grid: &s.fluid_grid }, Source { x: &w.x, y: &w.y, vol: &wvol, grid: &s.wall_grid }];
     let un = [Source { x: &w.x, y: &w.y, vol: &unreached, grid: &s.wall_grid }];
-    wall_points().map(|(x, y)| operators::kernel_sum(&s.kernel, x, y, &un) / operators::kernel_sum(&s.kernel, x, y, &all)).collect()
+    wall_points().map(|(x, y)| kernel_sum(&s.kernel, x, y, &un) / kernel_sum(&s.kernel, x, y, &all)).collect()
 }
 
 /// Eq. 14 recomputed here, independently of `Walls::update`: the Shepard mean T̃ of `field` over
@@ -709,7 +708,7 @@ interval = 0.1
     insta::assert_snapshot!("dirichlet_cylinder", t);
 }
 
-/// The impermeability guard (`walls::impermeable`): a particle behind the cylinder's surface
+/// The impermeability guard (`integrator::impermeable`): a particle behind the cylinder's surface
 /// loses the inward part of its velocity and keeps the tangential part; one moving out, and
 /// one in the fluid, are left alone; the depth of the deepest is returned.
 #[test]
@@ -726,7 +725,7 @@ fn impermeability_guard_removes_only_inward_velocity_behind_a_surface() {
         s.fluid.vy[k] = v[1];
     }
     let moved: Vec<[f64; 2]> = (0..s.fluid.len()).map(|i| [s.fluid.vx[i], s.fluid.vy[i]]).collect();
-    let (n, depth) = thermosph::boundary::walls::impermeable(&mut s);
+    let (n, depth) = thermosph::integrator::impermeable(&mut s);
     assert_eq!(n, 1, "exactly the inward particle behind the surface is corrected");
     assert!((depth - 0.01).abs() < 1e-12, "the deepest particle lies 0.01 behind the surface, not {depth}");
     assert!((s.fluid.vx[0] - 0.3).abs() < 1e-12 && s.fluid.vy[0].abs() < 1e-12, "({}, {})", s.fluid.vx[0], s.fluid.vy[0]);

@@ -6,8 +6,8 @@
 //! particle leaving the domain stops the run ("left the domain").
 
 use crate::case::{Case, Side};
+use crate::eos::Eos;
 use crate::particles::{Kind, Particles};
-use crate::scheme::eos::Eos;
 use serde::{Deserialize, Serialize};
 
 /// What has left through the open sides since the run started (cumulative).

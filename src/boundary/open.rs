@@ -15,8 +15,10 @@
 //!   transverse inflow velocity acts through the neighbour sums).
 //! - Outflow: velocity and temperature extrapolated from the fluid (zero normal gradient),
 //!   the normal velocity held ≥ 0 (no backflow into the buffer's far end, which no particle
-//!   refills), pressure fixed at the background p0 (the level of the pressure field). Fluid
-//!   crossing the interface becomes buffer; buffer past the far end is removed.
+//!   refills), pressure fixed at the background p0 (the level of the pressure field); a buffer
+//!   particle nearer a side wall than the first lattice row (Δx/2) does not move closer to it
+//!   (no wall pressure acts on the buffer). Fluid crossing the interface becomes buffer; buffer
+//!   past the far end is removed.
 //!
 //! When the set changes: a change of kind keeps every index, and the neighbour lists hold all
 //! kinds, so the crossings (`exchange`, after every step) leave the lists valid. Removal and
@@ -39,11 +41,10 @@
 //! and with it Σ m T (`mt_in`, `mt_out`): the heat carried through the buffers.
 
 use crate::case::{Case, OpenKind, Side};
+use crate::eos::Eos;
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
 use crate::particles::{Kind, Particle, Particles};
-use crate::scheme::eos::Eos;
-use crate::scheme::Rates;
 use rayon::prelude::*;
 
 #[derive(Clone, Debug)]
@@ -78,6 +79,8 @@ pub struct OpenBoundaries {
     pub mt_out: f64,
     /// Lattice rows of a buffer (the domain height over Δx).
     rows: usize,
+    /// y of the first lattice row above a floor and below a ceiling wall (±∞ without the wall).
+    first_rows: [f64; 2],
     remove: Vec<bool>,
     created: Vec<Particle>,
     /// Most upstream particle (index, depth) of each inflow row, per buffer and row.
@@ -127,17 +130,16 @@ impl OpenBoundaries {
             mt_in: 0.0,
             mt_out: 0.0,
             rows: (case.domain.height / dx).round() as usize,
+            first_rows: [
+                if case.domain.walls.contains(&Side::Bottom) { 0.5 * dx } else { f64::NEG_INFINITY },
+                if case.domain.walls.contains(&Side::Top) { case.domain.height - 0.5 * dx } else { f64::INFINITY },
+            ],
             remove: Vec::new(),
             created: Vec::new(),
             upstream: Vec::new(),
             idx: Vec::new(),
             vals: Vec::new(),
         })
-    }
-
-    /// Buffer depth on `side` (0 where there is none): the extent of the buffer outside the domain.
-    pub fn depth(case: &Case, side: Side) -> f64 {
-        case.open_boundary.iter().enumerate().find(|(_, o)| o.side == side).map_or(0.0, |(i, _)| case.buffer_layers(i) as f64 * case.numerics.dx)
     }
 
     /// Counts mass m (and m T) crossing an interface of a buffer of `kind`, into the domain or
@@ -201,7 +203,7 @@ impl OpenBoundaries {
         let fr = &*f;
         let heat = fr.temperature.as_deref();
         self.vals.resize(self.idx.len(), [0.0; 5]);
-        let (idx, vals, buffers, by_half, mid) = (&self.idx, &mut self.vals, &self.buffers, self.by_half, self.mid);
+        let (idx, vals, buffers, by_half, mid, first_rows) = (&self.idx, &mut self.vals, &self.buffers, self.by_half, self.mid, self.first_rows);
         vals.par_iter_mut().enumerate().for_each(|(n, out)| {
             let i = idx[n] as usize;
             let ti = heat.map_or(0.0, |t| t[i]);
@@ -230,9 +232,14 @@ impl OpenBoundaries {
                     [u[0], u[1], eos.density(p), p, b.temperature]
                 }
                 OpenKind::Outflow => {
-                    let (mut u, v, tt) = if sw > 0.0 { (su / sw, sv / sw, st / sw) } else { (fr.vx[i], fr.vy[i], ti) };
+                    let (mut u, mut v, tt) = if sw > 0.0 { (su / sw, sv / sw, st / sw) } else { (fr.vx[i], fr.vy[i], ti) };
                     if u * b.out < 0.0 {
                         u = 0.0;
+                    }
+                    // no wall pressure holds a buffer particle: past the first lattice row of a
+                    // floor or ceiling it moves no closer to the wall
+                    if (fr.y[i] < first_rows[0] && v < 0.0) || (fr.y[i] > first_rows[1] && v > 0.0) {
+                        v = 0.0;
                     }
                     [u, v, eos.density(eos.p0), eos.p0, tt]
                 }
@@ -250,12 +257,10 @@ impl OpenBoundaries {
         }
     }
 
-    /// Clears the rates of the buffer particles found by the last `update`: they keep their
-    /// values and move at their velocity over the step, unshifted.
-    pub fn clear_rates(&self, rates: &mut [Rates]) {
-        for &i in &self.idx {
-            rates[i as usize] = Rates::default();
-        }
+    /// The buffer particles found by the last `update`: they keep their values and move at
+    /// their velocity over the step, unshifted (the scheme gives them no rates).
+    pub fn buffer_particles(&self) -> impl Iterator<Item = usize> + '_ {
+        self.idx.iter().map(|&i| i as usize)
     }
 
     /// After a step, the crossings: a buffer particle that entered the domain becomes fluid,

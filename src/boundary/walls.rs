@@ -3,11 +3,11 @@
 //! Layers are ⌈2h/Δx⌉ deep so that a fluid particle at a wall sees a full support.
 
 use crate::case::{Case, Side, WallCondition};
+use crate::eos::Eos;
 use crate::geometry::{ring, BodyShape};
 use crate::kernel::Kernel;
 use crate::neighbours::Neighbours;
 use crate::particles::{Kind, Particle, Particles};
-use crate::scheme::eos::Eos;
 use rayon::prelude::*;
 
 /// Ghost particles of all walls and bodies, with their boundary data.
@@ -175,7 +175,7 @@ impl Walls {
         };
         for &side in &d.walls {
             let vel = d.wall_velocity.get(&side).copied().unwrap_or([0.0; 2]);
-            let ext = [crate::boundary::open::OpenBoundaries::depth(case, Side::Left), crate::boundary::open::OpenBoundaries::depth(case, Side::Right)];
+            let ext = [case.buffer_depth(Side::Left), case.buffer_depth(Side::Right)];
             for g in tank_ghosts(side, d.width, d.height, dx, layers, &d.walls, ext) {
                 // the ghost's nearest wall point, g.p + depth·n, along the wall
                 let along = if matches!(side, Side::Bottom | Side::Top) { g.p[0] + g.depth * g.n[0] } else { g.p[1] + g.depth * g.n[1] };
@@ -301,46 +301,4 @@ impl Walls {
         }
         s.temperature = tout;
     }
-}
-
-/// Impermeability guard (our choice): a fluid particle whose centre lies behind a wall or body
-/// surface loses the part of its velocity that points further in. Returns how many particles
-/// it corrected and the depth of the deepest fluid particle behind a surface (0 if none), so
-/// that the penetration is known at every step. The ghost pressure of eq. 13 cannot carry a
-/// film one or two particles thick (the half support of ghosts below a particle with p ≈ 0
-/// gives about half its weight), so such films sink slowly into the wall (`dam_break_cylinder`
-/// at Δx = 0.01 stopped at t = 1.70 s with a film on the cylinder 0.52Δx inside).
-/// Well-resolved flows never trigger it; the count is `wall_velocity_corrections` in
-/// summary.json.
-pub fn impermeable(s: &mut crate::scene::Scene) -> (u64, f64) {
-    let (dom, bodies) = (&s.case.domain, &s.bodies);
-    if dom.walls.is_empty() && bodies.is_empty() {
-        return (0, 0.0);
-    }
-    let f = &mut s.fluid;
-    let fluid = Kind::Fluid as u8;
-    let kind = &f.kind;
-    f.vx.par_iter_mut()
-        .zip(f.vy.par_iter_mut())
-        .zip(f.x.par_iter().zip(f.y.par_iter()))
-        .enumerate()
-        .map(|(i, ((vx, vy), (x, y)))| {
-            if kind[i] != fluid {
-                return (0, 0.0);
-            }
-            match crate::scene::nearest_wall(dom, bodies, [*x, *y]) {
-                Some((dist, n)) if dist < 0.0 => {
-                    let un = *vx * n[0] + *vy * n[1];
-                    if un < 0.0 {
-                        *vx -= un * n[0];
-                        *vy -= un * n[1];
-                        (1, -dist)
-                    } else {
-                        (0, -dist)
-                    }
-                }
-                _ => (0, 0.0),
-            }
-        })
-        .reduce(|| (0, 0.0), |a, b| (a.0 + b.0, a.1.max(b.1)))
 }

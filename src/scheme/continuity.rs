@@ -21,11 +21,8 @@
 //! wall or body it stays off (a choice: there Γ_i mixes the fluid with ghosts laid out
 //! otherwise, rings on bodies, a poorer volume measure; the dilution sits in the bulk).
 
-/// Default τ of the volume relaxation, in units of h/c0.
-pub const VOLUME_RELAXATION_TIME: f64 = 100.0;
-
-/// Default tolerance d of the volume relaxation.
-pub const VOLUME_TOLERANCE: f64 = 5.0e-3;
+use super::pair::{FluidSide, GhostSide, Pair, PairTerm, Particle, Sums};
+use super::{loads::Load, Geometry};
 
 /// `ρ_i ε_d/τ` with ε = Γ_i/Γ0 − 1 less the tolerance d (ε_d = sign ε · max(|ε| − d, 0)), with
 /// `inv_tau = 1/τ` and `inv_gamma0 = 1/Γ0`.
@@ -47,4 +44,70 @@ pub fn divergence_pair(rho_i: f64, du: [f64; 2], gf: f64, dx: f64, dy: f64, vj: 
 pub fn delta_pair(rho_i: f64, rho_j: f64, gi: [f64; 2], gj: [f64; 2], fij: f64, dx: f64, dy: f64, vj: f64) -> f64 {
     let psi = (rho_j - rho_i) + 0.5 * ((gi[0] + gj[0]) * dx + (gi[1] + gj[1]) * dy);
     -2.0 * psi * fij * vj
+}
+
+/// Eq. 5, `dρ_i/dt = −ρ_i Σ_j (u_j − u_i)·∇_i W_ij V_j`; a ghost enters with its own velocity
+/// (Adami et al. 2012).
+#[derive(Clone, Copy, Debug)]
+pub struct Continuity;
+
+impl PairTerm for Continuity {
+    type Own = ();
+    #[inline(always)]
+    fn own(&self, _i: &Particle) {}
+    #[inline(always)]
+    fn fluid(&self, i: &Particle, _o: &(), _j: usize, nj: &FluidSide, p: &Pair, s: &mut Sums) {
+        let du = [nj.u[0] - i.u[0], nj.u[1] - i.u[1]];
+        s.rates.drho += divergence_pair(i.rho, du, p.gf, p.dx, p.dy, nj.vol);
+    }
+    #[inline(always)]
+    fn ghost(&self, i: &Particle, _o: &(), _j: usize, nj: &GhostSide, p: &Pair, s: &mut Sums, _load: &mut Load) {
+        let du = [nj.u[0] - i.u[0], nj.u[1] - i.u[1]];
+        s.rates.drho += divergence_pair(i.rho, du, p.gf, p.dx, p.dy, nj.vol);
+    }
+}
+
+/// The δ-SPH density diffusion of eqs. 8–9, `δ h c0 D_i`, over fluid pairs (`coef` = δ h c0).
+#[derive(Clone, Copy, Debug)]
+pub struct DensityDiffusion<'a> {
+    pub coef: f64,
+    pub grad_rho: &'a [[f64; 2]],
+}
+
+impl PairTerm for DensityDiffusion<'_> {
+    type Own = [f64; 2];
+    #[inline(always)]
+    fn own(&self, i: &Particle) -> [f64; 2] {
+        self.grad_rho[i.i]
+    }
+    #[inline(always)]
+    fn fluid(&self, i: &Particle, gi: &[f64; 2], _j: usize, nj: &FluidSide, p: &Pair, s: &mut Sums) {
+        s.delta += delta_pair(i.rho, nj.rho, *gi, nj.grad_rho, p.fij, p.dx, p.dy, nj.vol);
+    }
+    #[inline(always)]
+    fn finish(&self, _i: &Particle, _o: &[f64; 2], s: &mut Sums) {
+        s.rates.drho += self.coef * s.delta;
+    }
+}
+
+/// The volume relaxation (module doc), once per particle whose support holds fluid only.
+#[derive(Clone, Copy, Debug)]
+pub struct VolumeRelaxation<'a> {
+    pub geo: &'a [Geometry],
+    pub inv_gamma0: f64,
+    pub tolerance: f64,
+    pub inv_tau: f64,
+}
+
+impl PairTerm for VolumeRelaxation<'_> {
+    type Own = ();
+    #[inline(always)]
+    fn own(&self, _i: &Particle) {}
+    #[inline(always)]
+    fn finish(&self, i: &Particle, _o: &(), s: &mut Sums) {
+        let g = &self.geo[i.i];
+        if !i.fs && !g.near_wall {
+            s.rates.drho += volume_relaxation(i.rho, g.gamma, self.inv_gamma0, self.tolerance, self.inv_tau);
+        }
+    }
 }

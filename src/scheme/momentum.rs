@@ -2,6 +2,9 @@
 //! term `2(μ/ρ_i) Σ F_ij (u_i − u_j) V_j`, and the artificial viscosity of eqs. 10–11
 //! `(α c0 h ρ0/ρ_i) Σ π_ij ∇_i W_ij V_j`, `π_ij = (u_j − u_i)·(r_j − r_i)/|r_ij|²`.
 
+use super::loads::Load;
+use super::pair::{FluidSide, GhostSide, Pair, PairTerm, Particle, Sums};
+
 /// Pressure-gradient acceleration of one pair (`∇_i W_ij = gf·r_ij`), with the pair's pressure
 /// sum `psum = p_i + p_j`.
 #[inline(always)]
@@ -25,4 +28,97 @@ pub fn artificial_viscosity_pair(coef: f64, du: [f64; 2], gf: f64, dx: f64, dy: 
     let pi = -(du[0] * dx + du[1] * dy) / (r2 + eta2);
     let c = coef * pi * gf * vj;
     [c * dx, c * dy]
+}
+
+/// The pressure gradient of eq. 6 (always on); its reaction is the pressure load on a body.
+#[derive(Clone, Copy, Debug)]
+pub struct PressureGradient;
+
+impl PairTerm for PressureGradient {
+    type Own = ();
+    #[inline(always)]
+    fn own(&self, _i: &Particle) {}
+    #[inline(always)]
+    fn fluid(&self, i: &Particle, _o: &(), _j: usize, nj: &FluidSide, p: &Pair, s: &mut Sums) {
+        let a = pressure_pair(i.inv_rho, i.p + nj.p, p.gf, p.dx, p.dy, nj.vol);
+        s.rates.ax += a[0];
+        s.rates.ay += a[1];
+    }
+    #[inline(always)]
+    fn ghost(&self, i: &Particle, _o: &(), _j: usize, nj: &GhostSide, p: &Pair, s: &mut Sums, load: &mut Load) {
+        let a = pressure_pair(i.inv_rho, i.p + nj.p, p.gf, p.dx, p.dy, nj.vol);
+        s.rates.ax += a[0];
+        s.rates.ay += a[1];
+        load.fx_pressure -= i.mass * a[0];
+        load.fy_pressure -= i.mass * a[1];
+    }
+}
+
+/// The Morris viscous term of eq. 6 (`mu` = ρ0 ν); a ghost enters with `u_visc`.
+#[derive(Clone, Copy, Debug)]
+pub struct Viscosity {
+    pub mu: f64,
+}
+
+impl PairTerm for Viscosity {
+    /// ν_i = μ/ρ_i.
+    type Own = f64;
+    #[inline(always)]
+    fn own(&self, i: &Particle) -> f64 {
+        self.mu * i.inv_rho
+    }
+    #[inline(always)]
+    fn fluid(&self, i: &Particle, nu_i: &f64, _j: usize, nj: &FluidSide, p: &Pair, s: &mut Sums) {
+        let du = [nj.u[0] - i.u[0], nj.u[1] - i.u[1]];
+        let a = viscous_pair(*nu_i, p.fij, [-du[0], -du[1]], nj.vol);
+        s.rates.ax += a[0];
+        s.rates.ay += a[1];
+    }
+    #[inline(always)]
+    fn ghost(&self, i: &Particle, nu_i: &f64, _j: usize, nj: &GhostSide, p: &Pair, s: &mut Sums, load: &mut Load) {
+        let a = viscous_pair(*nu_i, p.fij, [i.u[0] - nj.u_visc[0], i.u[1] - nj.u_visc[1]], nj.vol);
+        s.rates.ax += a[0];
+        s.rates.ay += a[1];
+        load.fx_viscous -= i.mass * a[0];
+        load.fy_viscous -= i.mass * a[1];
+    }
+}
+
+/// The artificial viscosity of eqs. 10–11 (`base` = α c0 h ρ0): on pairs with a particle in the
+/// free-surface region F_s; with a ghost, only where i is in F_s and approaches the wall
+/// (`(u_w − u_i)·r_iw > 0`, against the wall's own velocity as continuity): a receding pair
+/// would pull i back in. Its reaction counts with the viscous load.
+#[derive(Clone, Copy, Debug)]
+pub struct ArtificialViscosity {
+    pub base: f64,
+    pub eta2: f64,
+}
+
+impl PairTerm for ArtificialViscosity {
+    /// α c0 h ρ0/ρ_i.
+    type Own = f64;
+    #[inline(always)]
+    fn own(&self, i: &Particle) -> f64 {
+        self.base * i.inv_rho
+    }
+    #[inline(always)]
+    fn fluid(&self, i: &Particle, coef: &f64, _j: usize, nj: &FluidSide, p: &Pair, s: &mut Sums) {
+        if i.fs || nj.fs {
+            let du = [nj.u[0] - i.u[0], nj.u[1] - i.u[1]];
+            let a = artificial_viscosity_pair(*coef, du, p.gf, p.dx, p.dy, p.r2, self.eta2, nj.vol);
+            s.rates.ax += a[0];
+            s.rates.ay += a[1];
+        }
+    }
+    #[inline(always)]
+    fn ghost(&self, i: &Particle, coef: &f64, _j: usize, nj: &GhostSide, p: &Pair, s: &mut Sums, load: &mut Load) {
+        let du = [nj.u[0] - i.u[0], nj.u[1] - i.u[1]];
+        if i.fs && du[0] * p.dx + du[1] * p.dy > 0.0 {
+            let a = artificial_viscosity_pair(*coef, du, p.gf, p.dx, p.dy, p.r2, self.eta2, nj.vol);
+            s.rates.ax += a[0];
+            s.rates.ay += a[1];
+            load.fx_viscous -= i.mass * a[0];
+            load.fy_viscous -= i.mass * a[1];
+        }
+    }
 }

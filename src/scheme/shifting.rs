@@ -22,11 +22,15 @@
 //! step, which is how PySPH's and SPHinXsys's dam breaks at h = 1.3Δx drove particles through
 //! the walls (docs/method.md, "Shifting").
 
+use super::loads::Load;
+use super::pair::{FluidSide, GhostSide, Pair, PairTerm, Particle, Sums};
 use crate::kernel::Kernel;
 use std::f64::consts::PI;
 
 pub const R: f64 = 0.2;
 pub const N: i32 = 4;
+// `shifting_pair` computes (W_ij/W(Δx))ⁿ as (q²)²
+const _: () = assert!(N == 4);
 /// A particle whose neighbours fill less than this share of a full support is isolated.
 pub const ISOLATED_KERNEL_SUM: f64 = 0.4;
 
@@ -92,30 +96,6 @@ pub fn coefficient_limit(k: &Kernel, dx: f64) -> f64 {
     1.0 / lattice_stiffness(k, dx)
 }
 
-/// The sums of pass 2 for `corrected_temperature` at particle i: `Σ_j (T_j − T_i) F_ij r_ij V_j`
-/// (renormalised by L_i into ∇T_i) and the range of T_i and the bounding temperatures seen.
-#[derive(Clone, Copy, Debug)]
-pub struct TemperatureSums {
-    pub grad: [f64; 2],
-    pub range: [f64; 2],
-}
-
-impl TemperatureSums {
-    #[inline(always)]
-    pub fn new(t_i: f64) -> Self {
-        TemperatureSums { grad: [0.0; 2], range: [t_i, t_i] }
-    }
-
-    /// One pair: `dt = T_j − T_i` enters the gradient, `bound` the range (T_j for a fluid
-    /// neighbour, T_w for a Dirichlet ghost, whose pair value is an extension beyond T_w).
-    #[inline(always)]
-    pub fn add(&mut self, dt: f64, bound: f64, gf: f64, dx: f64, dy: f64, vj: f64) {
-        self.grad[0] += dt * gf * dx * vj;
-        self.grad[1] += dt * gf * dy * vj;
-        self.range = [self.range[0].min(bound), self.range[1].max(bound)];
-    }
-}
-
 /// Temperature of a particle shifted by `d` (`numerics.shifting_temperature = "corrected"`):
 /// δ⁺-SPH's Taylor correction `T + d·∇T`, held within `range`, the smallest and largest
 /// temperature of the particle and its neighbours (a Barth–Jespersen-type bound). Exact for a
@@ -128,7 +108,7 @@ pub fn corrected_temperature(t: f64, d: [f64; 2], grad: [f64; 2], range: [f64; 2
     (t + d[0] * grad[0] + d[1] * grad[1]).max(range[0]).min(range[1])
 }
 
-/// Share of the case's temperature span (`diagnostics::temperature_bounds`) over a smoothing
+/// Share of the case's temperature span (`Case::temperature_bounds`) over a smoothing
 /// length below which a gradient leaves the shift alone (`along_isotherms`).
 pub const ISOTHERM_SPAN: f64 = 1e-3;
 
@@ -190,4 +170,32 @@ pub fn displacement(sum: [f64; 2], scale: f64, in_fs: bool, isolated: bool, norm
         d[1] -= dn * normal[1];
     }
     d
+}
+
+/// The pair sum of eq. 12 over fluid neighbours and ghosts (scaled and limited by the
+/// integrator, `displacement`).
+#[derive(Clone, Copy, Debug)]
+pub struct ShiftingSum<'a> {
+    /// 1/W(Δx).
+    pub inv_w_dx: f64,
+    pub fluid_mass: &'a [f64],
+    pub ghost_mass: &'a [f64],
+}
+
+impl PairTerm for ShiftingSum<'_> {
+    type Own = ();
+    #[inline(always)]
+    fn own(&self, _i: &Particle) {}
+    #[inline(always)]
+    fn fluid(&self, i: &Particle, _o: &(), j: usize, nj: &FluidSide, p: &Pair, s: &mut Sums) {
+        let d = shifting_pair(p.w, self.inv_w_dx, p.gf, p.dx, p.dy, self.fluid_mass[j], i.rho, nj.rho);
+        s.rates.shift[0] += d[0];
+        s.rates.shift[1] += d[1];
+    }
+    #[inline(always)]
+    fn ghost(&self, i: &Particle, _o: &(), j: usize, nj: &GhostSide, p: &Pair, s: &mut Sums, _load: &mut Load) {
+        let d = shifting_pair(p.w, self.inv_w_dx, p.gf, p.dx, p.dy, self.ghost_mass[j], i.rho, nj.rho);
+        s.rates.shift[0] += d[0];
+        s.rates.shift[1] += d[1];
+    }
 }

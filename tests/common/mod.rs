@@ -61,3 +61,17 @@ pub fn whole_and_resumed(full: &Case, t_stop: f64) -> (tempfile::TempDir, std::p
     let rep = thermosph::run::resume(full, &at(&b), &mut |_, _| {}).unwrap();
     (tmp, a, b, rep)
 }
+
+/// `{:.3e}`, or a round-off class below `floor` (tables that insta stores: no last-bit digits).
+pub fn e3(v: f64, floor: f64) -> String {
+    if v.abs() < floor {
+        format!("<{floor:.0e}")
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
+/// Observed order between two errors at spacings a factor 2 apart.
+pub fn order(coarse: f64, fine: f64) -> f64 {
+    (coarse / fine).log2()
+}
