@@ -123,6 +123,16 @@ def repo_path(path: str) -> str:
     return os.path.relpath(os.path.abspath(path), REPO).replace(os.sep, "/")
 
 
+def read_case(run_dir: str) -> dict:
+    """The resolved `case.toml` of a run directory (or the file itself); {} when absent."""
+    import tomllib
+    path = os.path.join(run_dir, "case.toml") if os.path.isdir(run_dir) else run_dir
+    if not os.path.isfile(path):
+        return {}
+    with open(path, "rb") as fh:
+        return tomllib.load(fh)
+
+
 def read_json(path: str) -> dict:
     with open(path) as fh:
         return json.load(fh)

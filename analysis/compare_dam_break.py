@@ -363,6 +363,7 @@ def compare(sph_dir: str, ref: Optional[str] = None, out: Optional[str] = None,
         row[rname] = _interp_at(_tstar_of(rdat["series"]), ts, rdat["series"]["t_mean"])
         tm_rows.append(row)
     result["t_mean"] = tm_rows
+    result["heat_windows"] = heat_windows(sph, [(n, d["steps"]) for n, d in refs], nb, snaps)
 
     if plots:
         _plot_series(out, sph, refs, nb)
@@ -371,6 +372,38 @@ def compare(sph_dir: str, ref: Optional[str] = None, out: Optional[str] = None,
     with open(os.path.join(out, "compare_dam_break.md"), "w") as f:
         f.write(markdown(result))
     return result
+
+
+def window_heat(t, q, t0: float, t1: float) -> float:
+    """∫ q dt over [t0, t1] (trapezoid, the ends interpolated): the heat a body gave the water
+    in that window (J/m); NaN where the series does not cover it."""
+    t, q = np.asarray(t, dtype=float), np.asarray(q, dtype=float)
+    if len(t) < 2 or t0 < t[0] - 1e-9 or t1 > t[-1] + 1e-9:
+        return math.nan
+    return common.time_average(t, q, t0, t1) * (t1 - t0)
+
+
+def heat_windows(sph, refs, nb: int, snaps) -> List[dict]:
+    """Per body, the heat into the water between consecutive t* of `snaps` (the first window from
+    the start of each series), for SPH and each reference mesh: where in time the two solvers'
+    heat uptakes part."""
+    edges = [0.0] + sorted(snaps)
+    runs = [(name, series, _tstar_of(series)) for name, series in [("sph", sph)] + list(refs)]
+    rows = []
+    for b in range(nb):
+        c = "q_%d" % b
+        for a, e in zip(edges[:-1], edges[1:]):
+            row = {"body": b, "t_star_from": a, "t_star_to": e}
+            for name, series, ts in runs:
+                if c not in series:
+                    continue
+                # the first window starts with the series; the ends allow for rounding of t*
+                tol = 1e-6 * max(1.0, e)
+                ta = float(series["t"][0]) if a == 0.0 else (float(np.interp(a, ts, series["t"])) if a >= ts[0] - tol else math.nan)
+                tb = float(np.interp(e, ts, series["t"])) if e <= ts[-1] + tol else math.nan
+                row[name] = window_heat(series["t"], series[c], ta, tb) if math.isfinite(ta + tb) else math.nan
+            rows.append(row)
+    return rows
 
 
 def _json_default(o):
@@ -431,6 +464,15 @@ def markdown(r: dict) -> str:
         lines.append("| %s | %s | %s | %s | %s |" % (name, _fmt(h["gained"]), _fmt(h["integral"]),
                      _fmt(100 * h["error"] if math.isfinite(h["error"]) else math.nan, "+.2f") + " %",
                      _fmt(h["t_mean_end"], ".5g")))
+    if r.get("heat_windows"):
+        lines += ["", "## Heat into the water per window of t* (J/m)", "",
+                  "| body | t* | SPH | " + " | ".join("OpenFOAM %s" % m for m in r["meshes"]) + " | SPH / ref |",
+                  "|---|---|---|" + "---|" * len(r["meshes"]) + "---|"]
+        for w in r["heat_windows"]:
+            ratio = w.get("sph", math.nan) / w[ref] if w.get(ref) else math.nan
+            lines.append("| %d | %.2f–%.2f | %s | %s | %s |" % (
+                w["body"], w["t_star_from"], w["t_star_to"], _fmt(w.get("sph")),
+                " | ".join(_fmt(w.get(m)) for m in r["meshes"]), _fmt(ratio, ".3f")))
     lines += ["", "## Mean water temperature (K)", "", "| t* | SPH | OpenFOAM %s |" % ref, "|---|---|---|"]
     for row in r["t_mean"]:
         lines.append("| %.2f | %s | %s |" % (row["t_star"], _fmt(row["sph"], ".6g"), _fmt(row[ref], ".6g")))

@@ -2,6 +2,7 @@
 """Exact answers of the heat problems at the dam breaks' Péclet numbers, and their metrics.
 
     python3 analysis/heat_problems.py exact       # the exact values of the shipped cases
+    python3 analysis/heat_problems.py local RUN_DIR...   # a cylinder run's nu_local.csv against the thin layer
 
 Problems (cases/ and openfoam_ref/ of the same names):
 - `heat_pool`, `heat_film`: still water of depth H on a floor suddenly at T_w, free adiabatic
@@ -151,6 +152,39 @@ def thin_layer_nu_by_quadrature(pe: float, radius: float, height: float, n: int 
     return 2.0 * side / math.sqrt(math.pi * kappa) / math.pi
 
 
+def thin_layer_local_nu(pe: float, radius: float, height: float, bins: int = 18, n: int = 4001):
+    """The thin layer's local Nu = q'' D/(k ΔT) averaged over `bins` equal angles of one side, from
+    the front stagnation point (θ = 0) to the rear (180°): (bin centres in degrees, Nu). The heat
+    from the front to s is 2 k ΔT √(Φ(s)/(πκ)), so a bin's mean is exact in Φ at its edges."""
+    theta, s, ue = doublet_row_surface(radius, height, n)
+    phi = np.concatenate([[0.0], np.cumsum(0.5 * (ue[1:] + ue[:-1]) * np.diff(s))])
+    kappa = 2.0 * radius / pe
+    edges = np.linspace(0.0, math.pi, bins + 1)
+    se, pe_ = np.interp(edges, theta, s), np.interp(edges, theta, phi)
+    heat = 2.0 * np.sqrt(pe_ / (math.pi * kappa))
+    return np.degrees(0.5 * (edges[1:] + edges[:-1])), 2.0 * radius * np.diff(heat) / np.diff(se)
+
+
+def local_table(run_dirs, name: str = "heated_cylinder_potential") -> str:
+    """The runs' nu_local.csv (10° bins over 0–360°, θ from the front over the upper side), the
+    two sides averaged, against the thin layer's local Nu, bin by bin (Markdown)."""
+    pe, r, h = cylinder_setup(name)
+    centres, exact = thin_layer_local_nu(pe, r, h, bins=18)
+    head = "| θ | thin layer | " + " | ".join(os.path.basename(os.path.normpath(d)) for d in run_dirs) + " |"
+    rows = [head, "|" + "---|" * (2 + len(run_dirs))]
+    sides = []
+    for d in run_dirs:
+        a = np.genfromtxt(os.path.join(d, "nu_local.csv"), delimiter=",", names=True)
+        nu = a["nu"]
+        if len(nu) != 36:
+            raise ValueError(f"{d}/nu_local.csv: {len(nu)} bins, not 36 of 10°")
+        sides.append(0.5 * (nu[:18] + nu[::-1][:18]))
+    for b, (c, e) in enumerate(zip(centres, exact)):
+        cells = [f"{v[b]:.2f} ({100.0 * (v[b] / e - 1.0):+.1f}%)" for v in sides]
+        rows.append(f"| {c - 5:.0f}–{c + 5:.0f}° | {e:.2f} | " + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
 def cylinder_setup(name: str = "heated_cylinder_potential"):
     """(Pe, R, H) of the case."""
     c = case(name)
@@ -168,6 +202,9 @@ def cylinder_exact(name: str = "heated_cylinder_potential") -> float:
 
 def main(argv=None) -> int:
     args = argv if argv is not None else sys.argv[1:]
+    if args[:1] == ["local"] and len(args) > 1:
+        print(local_table(args[1:]))
+        return 0
     if args[:1] != ["exact"]:
         print(__doc__.split("\n\n")[1])
         return 2

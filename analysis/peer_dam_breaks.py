@@ -16,22 +16,19 @@ alike), plus Δx/2; from the frames, so the times must be frame times.
 import argparse
 import json
 import os
-import re
 import sys
 from typing import Dict, List
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import read_frame, read_pvd, read_series, read_summary, repo_path  # noqa: E402
+from common import read_case, read_frame, read_pvd, read_series, read_summary, repo_path  # noqa: E402
 
 
 def case_numbers(run: str) -> Dict[str, float]:
     """dx and h of a run from its resolved case.toml."""
-    text = open(os.path.join(run, "case.toml")).read()
-    dx = float(re.search(r"^dx = ([0-9.eE+-]+)", text, re.M).group(1))
-    hdx = float(re.search(r"^h_over_dx = ([0-9.eE+-]+)", text, re.M).group(1))
-    return {"dx": dx, "h": hdx * dx}
+    n = read_case(run)["numerics"]
+    return {"dx": float(n["dx"]), "h": float(n["h_over_dx"]) * float(n["dx"])}
 
 
 def left_height(frame: Dict[str, np.ndarray], dx: float, band: float) -> float:

@@ -114,16 +114,7 @@ def time_label(case: dict, t: float) -> str:
 # readers
 
 
-def read_case(run_dir: str) -> dict:
-    """The resolved `case.toml` of a run directory (or the file itself); {} when absent."""
-    import tomllib
-    path = os.path.join(run_dir, "case.toml") if os.path.isdir(run_dir) else run_dir
-    if not os.path.isfile(path):
-        return {}
-    with open(path, "rb") as fh:
-        return tomllib.load(fh)
-
-
+read_case = common.read_case
 read_pvd = common.read_pvd
 read_frame = common.read_frame
 

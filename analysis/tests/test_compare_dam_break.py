@@ -200,6 +200,17 @@ def test_compare_dam_break_end_to_end(synthetic_case):
     # heat balance closes for every run
     for name in ("sph", "coarse", "medium"):
         assert abs(r["heat_balance"][name]["error"]) < 2e-3, name
+    # heat per window of t*: the exact integral of the piecewise-linear q_0 (its kinks are
+    # sample times, the window ends fall where q_0 is constant)
+    def heat_at(ts):
+        t = syn.t_of_tstar(ts)
+        r_ = min(max((t - syn.T_HIT) / syn.RAMP, 0.0), 1.0)
+        return 0.5 * syn.Q0 * syn.RAMP * r_ ** 2 if t <= syn.T_HIT + syn.RAMP else syn.Q0 * (t - syn.T_HIT - 0.5 * syn.RAMP)
+    assert [(w["t_star_from"], w["t_star_to"]) for w in r["heat_windows"]] == [(0.0, 2.43), (2.43, 4.04), (4.04, 5.82), (5.82, 6.79)]
+    for w in r["heat_windows"]:
+        for name in ("sph", "coarse", "medium"):
+            assert w[name] == pytest.approx(heat_at(w["t_star_to"]) - heat_at(w["t_star_from"]), rel=1e-9), (name, w)
+    assert "Heat into the water per window" in open(os.path.join(out, "compare_dam_break.md")).read()
     # outputs
     for f in ("front.png", "forces.png", "heat.png", "surface_tstar_2.43.png",
               "surface_tstar_4.04.png", "compare_dam_break.md", "compare_dam_break.json"):

@@ -77,6 +77,35 @@ def test_channel_closed_form_against_quadrature_on_the_doublet_row_streamline(he
         assert np.max(np.abs(ue - 2 * np.sin(th))) < 1e-9
 
 
+def test_local_nu_unbounded_is_the_closed_form_and_averages_to_the_mean():
+    """Unbounded, Φ = 2UR(1 − cos θ): a bin's mean is 4√(2UR/(πκ))(√(1 − cos θ1) − √(1 − cos θ0))
+    /(θ1 − θ0) (D = 2R); between the walls the bins (equal arcs to O((R/H)⁴)) average to the
+    mean Nu."""
+    pe, r = 300.0, 0.5
+    kappa = 2 * r / pe
+    e = np.radians(np.arange(0.0, 181.0, 10.0))
+    closed = 4 * math.sqrt(2 * r / (math.pi * kappa)) * np.diff(np.sqrt(1 - np.cos(e))) / np.diff(e)
+    err = []
+    for n in (1001, 4001):  # the streamline's quadrature converges at second order in 1/n
+        centres, nu = H.thin_layer_local_nu(pe, r, 1e6, bins=18, n=n)
+        assert np.allclose(centres, np.arange(5.0, 180.0, 10.0))
+        err.append(np.max(np.abs(nu / closed - 1)))
+    assert err[1] < 1e-5 and err[1] < err[0] / 10, err
+    for height in (6.0, 3.0):
+        _, nu = H.thin_layer_local_nu(pe, r, height, bins=18)
+        assert np.mean(nu) == pytest.approx(H.thin_layer_nu(pe, r, height), rel=5 * (r / height) ** 4 + 1e-6)
+
+
+def test_local_table_reads_a_run(tmp_path):
+    """A run whose nu_local.csv holds the thin layer's bins (both sides) reads +0.0% in every bin."""
+    pe, r, h = H.cylinder_setup()
+    centres, nu = H.thin_layer_local_nu(pe, r, h, bins=18)
+    theta = np.concatenate([centres, 360.0 - centres[::-1]])
+    np.savetxt(tmp_path / "nu_local.csv", np.column_stack([theta, np.concatenate([nu, nu[::-1]])]), delimiter=",", header="theta_deg,nu", comments="")
+    table = H.local_table([str(tmp_path)])
+    assert table.count("(+0.0%)") == 18 and "(-" not in table
+
+
 def test_shipped_cases_give_the_documented_problems():
     depth, width, k, rc, dt = H.contact_setup("heat_pool")
     assert (depth, dt) == (0.2, 700.0) and k / rc == pytest.approx(6.667e-4, rel=1e-3)

@@ -70,7 +70,7 @@ Temperature (passive, as in the SPH model): theta = (T - 300)/700 is carried by 
 scalarTransport function object in its mass-flux form with the water's own mass and mass flux,
     d(rho' theta)/dt + div(rhoPhi' theta) = div(D' grad theta),
     rho' = rho - rho_a = (rho_w - rho_a) alpha,  rhoPhi' = rhoPhi - rho_a phi_0 = (rho_w - rho_a) alphaPhi,
-    D' = (rho_w - rho_a) kappa min(1, alpha/0.99), at least DAIR_FRACTION of (rho_w - rho_a) kappa,
+    D' = (rho_w - rho_a) kappa min(1, alpha/A), at least DAIR_FRACTION of (rho_w - rho_a) kappa,
 built each step by function objects (reference, subtract, limitFields) from interFoam's rho,
 rhoPhi (= (rho_w - rho_a) alphaPhi + rho_a phi with the MULES, interface-compressed water flux
 alphaPhi and the volume flux phi_0 of the step) and alpha. Divided by rho_w - rho_a this is the
@@ -81,9 +81,11 @@ rho_w c_p 700 int alpha theta dV is the conserved quantity. kappa = nu/Pr = 6.66
 The subtraction rhoPhi - phi_0 mixes kg/s and m^3/s (numerically rho_a = 1 kg/m^3), so the
 case switches OpenFOAM's dimension checking off (controlDict DebugSwitches dimensionSet 0); the
 flow solution is unchanged by that. On each heated body the boundary condition (exprMixed) is
-theta = 1 on faces whose cell holds water (alpha > 0.99) and adiabatic elsewhere, so heat
+theta = 1 on faces whose cell holds water (alpha > A) and adiabatic elsewhere, so heat
 enters only where water touches the body; there D' = (rho_w - rho_a) kappa exactly, so the
-measured q_b = rho_w c_p kappa 700 int grad(theta).n dA is the applied flux.
+measured q_b = rho_w c_p kappa 700 int grad(theta).n dA is the applied flux. The wet threshold
+A is WET_ALPHA = 0.99 unless the run sets it (run_dam_break.py --wet-alpha); it also applies
+to the boundary condition of the cross-check routes below.
 Numerics of the water route: limitedLinear01 convection, the matrix relaxed with factor 1 (as
 for every equation of the case: diagonal dominance, a small deferred-correction source) and
 theta clipped to [0, 1] after each step (limitFields): in cells of near-zero heat capacity
@@ -124,6 +126,7 @@ RHO_A = 1.0
 NU_A = 1.48e-5
 TRANSPORTED = ("thetaW", "thetaM", "alphaTheta", "theta")   # scalarTransport fields
 DAIR_FRACTION = 1.0e-5                  # floor of the water-route diffusivity (air), of rho kappa
+WET_ALPHA = 0.99                        # wet threshold A: heated faces and full D' where alpha > A
 SPAN = 1.0                              # mesh thickness in z (m): integrals are per metre
 A_PLAIN = 0.146                         # column width a of the plain dam break (m)
 TANK = {"heated": (3.0, 2.0), "plain": (4 * A_PLAIN, 3 * A_PLAIN), "pysph": (4.0, 4.0)}
@@ -463,9 +466,10 @@ WATER_VOLUME_FO = """    waterVolume
 """
 
 
-def controls(scene):
+def controls(scene, wet_alpha=WET_ALPHA):
     """The function objects of the case: for the plain scene only the water volume; for the
-    heated scenes the temperature routes, and heat flows and forces on each heated patch."""
+    heated scenes the temperature routes (water route: D' = (rho_w - rho_a) kappa
+    min(1, alpha/wet_alpha)), and heat flows and forces on each heated patch."""
     if not heated(scene):
         return [WATER_VOLUME_FO]
     fo = []
@@ -473,7 +477,7 @@ def controls(scene):
     #   d(rhoWater theta)/dt + div(rhoPhiWater theta) = div(DthetaW grad theta)
     # rhoWater = rho - rho_a = (rho_w - rho_a) alpha, rhoPhiWater = rhoPhi - rho_a phi_0 =
     # (rho_w - rho_a) alphaPhi0.water (the MULES water flux of the step, phi_0 the volume flux
-    # the step's alpha equation used), DthetaW = (rho_w - rho_a) kappa min(1, alpha/0.99) (floor
+    # the step's alpha equation used), DthetaW = (rho_w - rho_a) kappa min(1, alpha/A) (floor
     # DAIR_FRACTION). The conserved quantity is (rho_w - rho_a) int alpha theta dV: the air
     # holds no heat. DebugSwitches dimensionSet 0 (controlDict): OpenFOAM's dimension check
     # is switched off, because rhoPhi - phi_0 subtracts a volume flux (m3/s) from a mass flux
@@ -529,7 +533,7 @@ def controls(scene):
     }
     DthetaWater
     {
-        // (rho_w - rho_a) kappa alpha/0.99, then limited to [DAIR, (rho_w - rho_a) kappa]
+        // (rho_w - rho_a) kappa alpha/%(wet)s, then limited to [DAIR, (rho_w - rho_a) kappa]
         type            reference;
         libs            (fieldFunctionObjects);
         field           alpha.water;
@@ -620,7 +624,8 @@ def controls(scene):
         writeControl    timeStep;
         log             false;
     }
-""" % {"mra": -RHO_A, "dsc": drho * KAPPA / 0.99, "dmin": drho * KAPPA * DAIR_FRACTION,
+""" % {"mra": -RHO_A, "dsc": drho * KAPPA / wet_alpha, "wet": "%g" % wet_alpha,
+       "dmin": drho * KAPPA * DAIR_FRACTION,
        "dmax": drho * KAPPA})
     fo.append("""    heat
     {
@@ -848,7 +853,21 @@ def controls(scene):
     return fo
 
 
-def write_case(case_dir, scene, h, t_end=None, max_co=0.5, max_dt=MAX_DT):
+def body_bc(wet_alpha=WET_ALPHA):
+    """The temperature condition of the heated patches: theta = 1 on faces whose cell holds
+    alpha > wet_alpha, adiabatic elsewhere."""
+    return ["type exprMixed;", "value uniform 0;", 'valueExpr "1";', 'gradientExpr "0";',
+            'fractionExpr "pos(alpha.water - %g)";' % wet_alpha]
+
+
+def check_wet_alpha(wet_alpha):
+    """ValueError unless 0 < wet_alpha < 1 (the wet threshold A)."""
+    if not 0.0 < wet_alpha < 1.0:
+        raise ValueError("the wet threshold --wet-alpha must lie in (0, 1) (got %g)" % wet_alpha)
+
+
+def write_case(case_dir, scene, h, t_end=None, max_co=0.5, max_dt=MAX_DT, wet_alpha=WET_ALPHA):
+    check_wet_alpha(wet_alpha)
     m = Mesh(scene, h)
     nbody = len(m.obstacles)
     write(os.path.join(case_dir, "system/blockMeshDict"), m.block_mesh_dict())
@@ -870,7 +889,7 @@ writeMesh       false;
     if t_end is None:
         t_end = default_t_end(scene)
     tank = m.tank
-    fo = controls(scene)
+    fo = controls(scene, wet_alpha)
     write(os.path.join(case_dir, "system/controlDict"),
           header(scene, h, "dictionary", "system", "controlDict") + """
 application     interFoam;
@@ -1037,24 +1056,25 @@ sigma 0;
     if not heated(scene):
         return {"scene": scene, "h": h, "a_over_h": COLUMN[kind(scene)][0] / h, "max_co": max_co,
                 "cells_estimate": m.cells_estimate(), "n_bodies": 0, "t_end": t_end}
-    body_bc = ["type exprMixed;", "value uniform 0;", 'valueExpr "1";',
-               'gradientExpr "0";', 'fractionExpr "pos(alpha.water - 0.99)";']
+    bc = body_bc(wet_alpha)
     for f in TRANSPORTED:
         write(os.path.join(case_dir, "0.orig", f), field_file(
             scene, h, "volScalarField", f, "[0 0 0 0 0 0 0]", "uniform 0",
-            [("walls", ["type zeroGradient;"])] + [(b, body_bc) for b in bodies] + fb))
+            [("walls", ["type zeroGradient;"])] + [(b, bc) for b in bodies] + fb))
     if pool(scene):
         nx, nw, na = m.pool_cells()
-        return {"scene": scene, "h": h, "max_co": max_co, "max_dt": max_dt,
+        return {"scene": scene, "h": h, "max_co": max_co, "max_dt": max_dt, "wet_alpha": wet_alpha,
                 "cells_estimate": nx * (nw + na), "n_bodies": 0, "t_end": t_end,
                 "floor_width": POOL_WIDTH, "depth": POOL_DEPTH[scene], "tank_height": m.tank[1],
                 "cells_across_depth": nw, "cells_across_floor": nx, "cells_in_air": na}
     if scene == SURGE:
         nx, ny = m.nxy()
-        return {"scene": scene, "h": h, "max_co": max_co, "max_dt": max_dt, "cells_estimate": nx * ny,
+        return {"scene": scene, "h": h, "max_co": max_co, "max_dt": max_dt, "wet_alpha": wet_alpha,
+                "cells_estimate": nx * ny,
                 "n_bodies": 0, "t_end": t_end, "tank": list(TANK[SURGE]), "column": list(COLUMN[SURGE]),
                 "strip": list(STRIP), "cells_across_depth": int(round(COLUMN[SURGE][1] / h))}
     info = {"scene": scene, "h": h, "h_body": h / 4, "max_co": max_co, "max_dt": max_dt,
+            "wet_alpha": wet_alpha,
             "cells_estimate": m.cells_estimate(), "n_bodies": nbody, "refine_boxes": m.boxes(),
             "t_end": t_end}
     return info
@@ -1068,12 +1088,15 @@ def main(argv=None):
     ap.add_argument("--t-end", type=float, default=None)
     ap.add_argument("--max-co", type=float, default=0.5)
     ap.add_argument("--max-dt", type=float, default=MAX_DT)
+    ap.add_argument("--wet-alpha", type=float, default=WET_ALPHA,
+                    help="wet threshold A of the heated faces and the water route's D'")
     a = ap.parse_args(argv)
     try:
         h = mesh_spacing(a.scene, a.mesh)
+        check_wet_alpha(a.wet_alpha)
     except ValueError as e:
         ap.error(str(e))
-    info = write_case(a.case_dir, a.scene, h, a.t_end, a.max_co, a.max_dt)
+    info = write_case(a.case_dir, a.scene, h, a.t_end, a.max_co, a.max_dt, a.wet_alpha)
     import json
     info["mesh"] = a.mesh
     with open(os.path.join(a.case_dir, "case_info.json"), "w") as f:

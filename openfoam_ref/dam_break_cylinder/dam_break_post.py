@@ -52,7 +52,9 @@ and the heat balance of heat_content against int q_walls dt. The strip surge (sc
 "strip_surge", case heat_strip_surge; extract_pool) has the same, q_walls through the floor
 strip, front_x as for the heated scenes (band FRONT_BAND, capped at the tank width 2 m), and
   strip_wet_fraction    = the share of the strip's floor cells with alpha >= 0.5 (wet)
-  strip_heated_fraction = the share with alpha > 0.99 (their faces take heat: the mask)
+  strip_heated_fraction = the share with alpha > A, the wet threshold (0.99 unless set: their
+                          faces take heat, the mask)
+metrics.json of the heated scenes carries wet_alpha, the threshold A of the run.
 """
 import argparse
 import csv
@@ -407,15 +409,22 @@ def front_at_t_stars(rows, t_stars, key="front_x", tkey="t_star"):
     return fr
 
 
-# metrics.json "temperature": the reference route of a run
-TEMPERATURE = {
-    "water": "scalarTransport of theta = (T-300)/700 carried by the water mass only: "
-             "d((rho_w - rho_a) alpha theta)/dt + div((rho_w - rho_a) alphaPhi theta) "
-             "= div(D grad theta), D = (rho_w - rho_a) kappa min(1, alpha/0.99) "
-             "(floor %g of it in the air); heated-body faces Dirichlet only where "
-             "alpha > 0.99; the air holds no heat" % dbc.DAIR_FRACTION,
-    "M": "scalarTransport of theta = (T-300)/700 with the mass flux rhoPhi, "
-         "D = rho_w kappa; heated-body faces Dirichlet only where alpha > 0.99"}
+def temperature(route, wet_alpha):
+    """metrics.json "temperature": the reference route of a run, wet threshold wet_alpha."""
+    a = "%g" % wet_alpha
+    if route == "water":
+        return ("scalarTransport of theta = (T-300)/700 carried by the water mass only: "
+                "d((rho_w - rho_a) alpha theta)/dt + div((rho_w - rho_a) alphaPhi theta) "
+                "= div(D grad theta), D = (rho_w - rho_a) kappa min(1, alpha/%s) "
+                "(floor %g of it in the air); heated-body faces Dirichlet only where "
+                "alpha > %s; the air holds no heat" % (a, dbc.DAIR_FRACTION, a))
+    return ("scalarTransport of theta = (T-300)/700 with the mass flux rhoPhi, "
+            "D = rho_w kappa; heated-body faces Dirichlet only where alpha > %s" % a)
+
+
+def wet_alpha_of(info):
+    """The wet threshold A of a case (case_info.json; cases written before the option: 0.99)."""
+    return info.get("wet_alpha", dbc.WET_ALPHA)
 SOLVER = ("interFoam (OpenFOAM v1912), laminar, PISO 3 correctors, MULES, "
           "maxCo = maxAlphaCo = %s")
 
@@ -510,6 +519,7 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
     os.makedirs(res_dir, exist_ok=True)
     surge = scene == dbc.SURGE
     info = json.load(open(os.path.join(case_dir, "case_info.json")))
+    wet = wet_alpha_of(info)
     steps = step_series(case_dir, 1, "water")
     if not steps:
         raise SystemExit("dam_break_post: no function-object output in %s" % case_dir)
@@ -536,7 +546,7 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
             alpha = read_field(os.path.join(case_dir, d, "alpha.water"), mesh.n)
             row["front_x"] = front_x(mesh, alpha, dbc.TANK[scene][0])
             row["strip_wet_fraction"] = sum(alpha[i] >= 0.5 for i in strip) / len(strip)
-            row["strip_heated_fraction"] = sum(alpha[i] > 0.99 for i in strip) / len(strip)
+            row["strip_heated_fraction"] = sum(alpha[i] > wet for i in strip) / len(strip)
         rows.append(row)
     write_csv(os.path.join(res_dir, "series.csv"), cols, rows)
     k = max(1, len(steps) // POOL_STEP_ROWS)
@@ -560,7 +570,8 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
         "solver": SOLVER % info["max_co"] + ", maxDeltaT = %g s" % info["max_dt"],
         "settings": {"max_co": info["max_co"], "max_delta_t": info["max_dt"], "schemes": schemes},
         "temperature_route": "water",
-        "temperature": TEMPERATURE["water"],
+        "temperature": temperature("water", wet),
+        "wet_alpha": wet,
         "heat_gained_J_per_m": gained,
     }
     if surge:
@@ -573,8 +584,8 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
             "front_band_m": FRONT_BAND})
         metrics["settings"].update({
             "walls": "all noSlip, fixedFluxPressure, alpha zeroGradient; theta adiabatic except "
-                     "the floor strip %g <= x <= %g m: exprMixed (1 where alpha > 0.99, else "
-                     "adiabatic)" % tuple(info["strip"]),
+                     "the floor strip %g <= x <= %g m: exprMixed (1 where alpha > %g, else "
+                     "adiabatic)" % (tuple(info["strip"]) + (wet,)),
             "initial": "water column x <= %g, y <= %g m at rest (alpha 1), air elsewhere, "
                        "theta 0, p_rgh 0" % tuple(info["column"])})
     else:
@@ -584,8 +595,8 @@ def extract_pool(case_dir, res_dir, scene, case, mesh_name):
             "cells_across_floor": info["cells_across_floor"], "cells_in_air": info["cells_in_air"],
             "heat_in_through_floor_J_per_m": trap, "heat_in_through_floor_rect_J_per_m": rect})
         metrics["settings"].update({
-            "walls": "floor: noSlip, theta exprMixed (1 where alpha > 0.99, else "
-                     "adiabatic); top (closed): noSlip, adiabatic; sides: symmetry",
+            "walls": "floor: noSlip, theta exprMixed (1 where alpha > %g, else "
+                     "adiabatic); top (closed): noSlip, adiabatic; sides: symmetry" % wet,
             "initial": "water at rest below y = depth (alpha 1), air above, theta 0, "
                        "p_rgh 0 (hydrostatic)"})
     metrics.update({
@@ -676,7 +687,8 @@ def extract(case_dir, res_dir, scene, case, mesh_name):
         "t_end": t_end, "t_star_end": dbc.tstar_of_t(t_end),
         "solver": SOLVER % info.get("max_co", 0.5),
         "temperature_route": ref_route,
-        "temperature": TEMPERATURE[ref_route],
+        "temperature": temperature(ref_route, wet_alpha_of(info)),
+        "wet_alpha": wet_alpha_of(info),
         "heat_gained_J_per_m": gained,
         "heat_in_through_bodies_J_per_m": trap,
         "heat_in_through_bodies_rect_J_per_m": rect,

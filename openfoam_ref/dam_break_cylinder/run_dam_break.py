@@ -3,13 +3,17 @@
 
     run_dam_break.py --case dam_break_cylinder|dam_break|... --mesh coarse|medium|fine|smoke
                      [--t-end T | --t-star-end TS] [--resume] [--max-co C] [--no-vtk]
-                     [--extract-only]
+                     [--extract-only] [--wet-alpha A]
     run_dam_break.py --case heat_pool --variant pool|film --mesh coarse|medium|fine|smoke|n<N>
                      [--max-dt DT] [the options above]
 
 Scratch: $OF_WORK_ROOT/CASE-MESH/ (heat_pool: CASE-VARIANT-MESH/; default openfoam_ref/work/).
 Results: $OF_RESULTS_ROOT/CASE/MESH/ (heat_pool: CASE/VARIANT/MESH/; default
 openfoam_ref/results/). --max-dt other than the default 0.01 s appends _dt<DT> to MESH in both.
+--wet-alpha A (heated scenes; default 0.99): the heated faces take heat where their cell holds
+alpha > A, and the water route's diffusivity is (rho_w - rho_a) kappa min(1, alpha/A); another
+A appends _a<A> to MESH in both and puts the results under CASE_wet/ (so that the comparisons
+that read every mesh folder of CASE/ keep to the default set-up).
 
 The run is split into segments that end exactly at the paper's t* values (and at t_end):
 each segment restarts interFoam from the latest time directory with endTime = the next stop
@@ -101,6 +105,9 @@ def main(argv=None):
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--max-co", type=float, default=0.5)
     ap.add_argument("--max-dt", type=float, default=dbc.MAX_DT, help="maxDeltaT (s)")
+    ap.add_argument("--wet-alpha", type=float, default=dbc.WET_ALPHA,
+                    help="wet threshold A of the heated faces and the water route's D' "
+                         "(heated scenes, 0 < A < 1; default %g)" % dbc.WET_ALPHA)
     ap.add_argument("--no-vtk", action="store_true")
     ap.add_argument("--extract-only", action="store_true")
     a = ap.parse_args(argv)
@@ -112,16 +119,25 @@ def main(argv=None):
         ap.error(str(e))
     if not a.max_dt > 0:
         ap.error("--max-dt must be positive (got %g)" % a.max_dt)
+    wet = a.wet_alpha != dbc.WET_ALPHA
+    try:
+        dbc.check_wet_alpha(a.wet_alpha)
+    except ValueError as e:
+        ap.error(str(e))
+    if wet and not dbc.heated(scene):
+        ap.error("--wet-alpha: case %s has no heated patches" % a.case)
     ref_dir = os.environ.get("OF_REF_DIR", os.path.dirname(HERE))
     work_root = os.environ.get("OF_WORK_ROOT", os.path.join(ref_dir, "work"))
     res_root = os.environ.get("OF_RESULTS_ROOT", os.path.join(ref_dir, "results"))
-    mesh = a.mesh + ("" if a.max_dt == dbc.MAX_DT else "_dt%g" % a.max_dt)
+    mesh = a.mesh + ("" if a.max_dt == dbc.MAX_DT else "_dt%g" % a.max_dt) \
+        + ("_a%g" % a.wet_alpha if wet else "")
+    res_case = a.case + ("_wet" if wet else "")
     if a.variant is None:
         wd = os.path.join(work_root, "%s-%s" % (a.case, mesh))
-        rd = os.path.join(res_root, a.case, mesh)
+        rd = os.path.join(res_root, res_case, mesh)
     else:
         wd = os.path.join(work_root, "%s-%s-%s" % (a.case, a.variant, mesh))
-        rd = os.path.join(res_root, a.case, a.variant, mesh)
+        rd = os.path.join(res_root, res_case, a.variant, mesh)
     if a.t_end is not None:
         t_end = a.t_end
     elif a.t_star_end is not None:
@@ -135,7 +151,7 @@ def main(argv=None):
             if os.path.isdir(wd):
                 shutil.rmtree(wd)
             os.makedirs(wd)
-            info = dbc.write_case(wd, scene, h, t_end, a.max_co, a.max_dt)
+            info = dbc.write_case(wd, scene, h, t_end, a.max_co, a.max_dt, a.wet_alpha)
             info.update(mesh=mesh, case=a.case)
             json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
             log("%s %s: meshing in %s" % (a.case, mesh, wd))

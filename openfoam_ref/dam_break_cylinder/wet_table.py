@@ -1,0 +1,201 @@
+#!/usr/bin/env python3
+"""The wet threshold A of the single-cylinder twin against SPH (standard library only).
+
+    python3 openfoam_ref/dam_break_cylinder/wet_table.py [REPO_ROOT]
+    python3 openfoam_ref/dam_break_cylinder/wet_table.py --faces WORK_DIR OUT_CSV
+
+Markdown tables to stdout: for every interFoam run of dam_break_cylinder (A = 0.99:
+openfoam_ref/results/dam_break_cylinder/<mesh>/; other A: results/dam_break_cylinder_wet/
+<mesh>_a<A>/) and the SPH runs results/dam_break_cylinder{,_isothermal}_dx0.0{2,1}/
+(D/dx = 10, 20): T_mean - 300 K at the snapshot t*, the mean heat flow into the cylinder over
+t* <= 8.90 and the heat-balance residual; the rise within each window between the t*; then,
+per mesh, the rise each A adds to the A = 0.99 run as a share of the SPH - interFoam
+(A = 0.99) difference at each t*; and the time mean of each body_wet.csv found (--faces) over
+the windows.
+--faces: from a run's work folder, the share of the cylinder's wall faces (patch body0, all
+of one size h/4) whose cell holds alpha > FACE_ALPHAS at every field write, into OUT_CSV
+(the flow, and so these shares, do not depend on A: the temperature is passive).
+"""
+import csv
+import glob
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import dam_break_case as dbc  # noqa: E402
+import dam_break_post as post  # noqa: E402
+
+T_STARS = [2.43, 4.04, 5.82, 6.79, 8.90]
+T_STAR_END = 8.90
+MESHES = ["coarse", "medium", "fine"]
+SPH = [("SPH carried", "dam_break_cylinder"), ("SPH isothermal", "dam_break_cylinder_isothermal")]
+SPH_DX = [(10, "0.02"), (20, "0.01")]
+FACE_ALPHAS = [0.99, 0.5, 0.1, 0.01]
+
+
+def patch_cells(case_dir, patch):
+    """The cells next to the faces of a patch (constant/polyMesh/boundary and owner)."""
+    import re
+    text = open(os.path.join(case_dir, "constant/polyMesh/boundary")).read()
+    m = re.search(r"\b%s\s*\{([^}]*)\}" % re.escape(patch), text)
+    if not m:
+        raise SystemExit("wet_table: no patch %s in %s/constant/polyMesh/boundary" % (patch, case_dir))
+    n = int(re.search(r"nFaces\s+(\d+);", m.group(1)).group(1))
+    start = int(re.search(r"startFace\s+(\d+);", m.group(1)).group(1))
+    owner = post.read_label_list(os.path.join(case_dir, "constant/polyMesh/owner"))
+    return owner[start:start + n]
+
+
+def body_wet_fractions(case_dir, out_csv, patch="body0"):
+    """Write t, t_star and wet_<A> (the share of the patch's faces whose cell holds
+    alpha > A, A in FACE_ALPHAS) at every field write of the run in case_dir."""
+    cells = patch_cells(case_dir, patch)
+    n = len(post.read_field(os.path.join(case_dir, "0/C")))
+    cols = ["t", "t_star"] + ["wet_%g" % a for a in FACE_ALPHAS]
+    rows = []
+    for t, d in post.time_dirs(case_dir):
+        alpha = post.read_field(os.path.join(case_dir, d, "alpha.water"), n)
+        row = {"t": t, "t_star": dbc.tstar_of_t(t)}
+        for a in FACE_ALPHAS:
+            row["wet_%g" % a] = sum(alpha[c] > a for c in cells) / len(cells)
+        rows.append(row)
+    post.write_csv(out_csv, cols, rows)
+
+
+def openfoam_runs(root):
+    """[(mesh, A, metrics)] of the committed interFoam runs, coarse to fine, A falling."""
+    out = []
+    for mesh in MESHES:
+        found = []
+        p = os.path.join(root, "openfoam_ref/results/dam_break_cylinder", mesh, "metrics.json")
+        if os.path.isfile(p):
+            found.append(json.load(open(p)))
+        for p in glob.glob(os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet",
+                                        mesh + "_a*", "metrics.json")):
+            found.append(json.load(open(p)))
+        for m in sorted(found, key=lambda m: -m.get("wet_alpha", dbc.WET_ALPHA)):
+            out.append((mesh, m.get("wet_alpha", dbc.WET_ALPHA), m))
+    return out
+
+
+def openfoam_row(m):
+    """T_mean - 300 K at T_STARS (None where the run stops short), mean q_0, balance residual."""
+    at = m["at_t_star"]
+    rise = [at["%.2f" % ts]["t_mean"] - dbc.T_REF if "%.2f" % ts in at else None for ts in T_STARS]
+    done = m["t_star_end"] >= T_STAR_END - 1e-6
+    return rise, m["q_0_mean"] if done else None, m["heat_balance_error"]
+
+
+def sph_row(path):
+    """The same from an SPH series.csv: t_mean linear in t* between rows (a run that ends
+    short of a t* by less than 1e-3 gives its last row), mean q_0 = heat_supplied / t at
+    t* = 8.90, residual (heat_content - heat_supplied) / heat_supplied there."""
+    rows = [dict((k, float(v)) for k, v in r.items()) for r in csv.DictReader(open(path))]
+
+    def at(key, ts):
+        for a, b in zip(rows[:-1], rows[1:]):
+            if a["t_star"] <= ts <= b["t_star"]:
+                w = (ts - a["t_star"]) / (b["t_star"] - a["t_star"])
+                return a[key] + w * (b[key] - a[key])
+        if abs(rows[-1]["t_star"] - ts) < 1e-3:
+            return rows[-1][key]
+        return None
+
+    rise = [at("t_mean", ts) - dbc.T_REF for ts in T_STARS]
+    supplied, heat = at("heat_supplied", T_STAR_END), at("heat_content", T_STAR_END)
+    t_end = min(dbc.t_of_tstar(T_STAR_END), rows[-1]["t"])
+    return rise, supplied / t_end, (heat - supplied) / supplied
+
+
+def _k(v):
+    return "–" if v is None else "%.2f" % v
+
+
+def main():
+    if sys.argv[1:2] == ["--faces"]:
+        if len(sys.argv) != 4:
+            raise SystemExit("usage: wet_table.py --faces WORK_DIR OUT_CSV")
+        body_wet_fractions(sys.argv[2], sys.argv[3])
+        return
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.dirname(HERE))
+    runs = openfoam_runs(root)
+    print("| run | A | " + " | ".join("t* = %.2f" % ts for ts in T_STARS)
+          + " | mean q_0 (MW/m), t* ≤ 8.90 | heat balance |")
+    print("|---|---|" + "---|" * (len(T_STARS) + 2))
+    base = {}
+    windows = []
+    for mesh, a, m in runs:
+        rise, q, err = openfoam_row(m)
+        if a == dbc.WET_ALPHA:
+            base[mesh] = rise
+        windows.append(("interFoam %s" % mesh, "%g" % a, rise))
+        print("| interFoam %s | %g | %s | %s | %+.3f %% |" % (
+            mesh, a, " | ".join(_k(v) for v in rise), "–" if q is None else "%.2f" % (q / 1e6),
+            100 * err))
+    sph = {}
+    for label, case in SPH:
+        for ddx, dx in SPH_DX:
+            p = os.path.join(root, "results", "%s_dx%s" % (case, dx), "series.csv")
+            if not os.path.isfile(p):
+                continue
+            rise, q, err = sph_row(p)
+            sph[(label, ddx)] = rise
+            windows.append(("%s, D/Δx = %d" % (label, ddx), "–", rise))
+            print("| %s, D/Δx = %d | – | %s | %.2f | %+.1e %% |" % (
+                label, ddx, " | ".join(_k(v) for v in rise), q / 1e6, 100 * err))
+    print()
+    print("Rise of T_mean (K) within each window of t*:")
+    print()
+    print("| run | A | " + " | ".join("%.2f–%.2f" % w for w in zip([0.0] + T_STARS[:-1], T_STARS))
+          + " |")
+    print("|---|---|" + "---|" * len(T_STARS))
+    for label, a, rise in windows:
+        inc = [None if r is None or p is None else r - p for p, r in zip([0.0] + rise[:-1], rise)]
+        print("| %s | %s | %s |" % (label, a, " | ".join(_k(v) for v in inc)))
+    print()
+    print("Rise added by A (K) over the same mesh's A = 0.99 run, and as a share of the "
+          "SPH − interFoam (A = 0.99) difference, SPH at D/Δx = 20:")
+    print()
+    print("| mesh, A | against | " + " | ".join("t* = %.2f" % ts for ts in T_STARS) + " |")
+    print("|---|---|" + "---|" * len(T_STARS))
+    for mesh, a, m in runs:
+        if a == dbc.WET_ALPHA or mesh not in base:
+            continue
+        rise = openfoam_row(m)[0]
+        for label, _ in SPH:
+            s = sph.get((label, 20))
+            if s is None:
+                continue
+            cells = []
+            for r, b, sv in zip(rise, base[mesh], s):
+                if r is None or b is None:
+                    cells.append("–")
+                    continue
+                gap = sv - b
+                cells.append("%+.2f K of %+.2f K (%s)" % (
+                    r - b, gap, "%.0f %%" % (100 * (r - b) / gap) if abs(gap) > 0.5 else "gap < 0.5 K"))
+            print("| %s, %g | %s | %s |" % (mesh, a, label, " | ".join(cells)))
+    wet = [(mesh, p) for mesh in MESHES for p in sorted(glob.glob(os.path.join(
+        root, "openfoam_ref/results/dam_break_cylinder_wet", mesh + "_a*", "body_wet.csv")))[:1]]
+    if not wet:
+        return
+    print()
+    print("Time mean, over each window of t*, of the share of the cylinder's wall faces whose "
+          "cell holds alpha > %s (body_wet.csv):" % " / ".join("%g" % a for a in FACE_ALPHAS))
+    print()
+    print("| mesh | " + " | ".join("%.2f–%.2f" % w for w in zip([0.0] + T_STARS[:-1], T_STARS)) + " |")
+    print("|---|" + "---|" * len(T_STARS))
+    for mesh, p in wet:
+        rows = [dict((k, float(v)) for k, v in r.items()) for r in csv.DictReader(open(p))]
+        cells = []
+        for lo, hi in zip([0.0] + T_STARS[:-1], T_STARS):
+            w = [r for r in rows if lo < r["t_star"] <= hi + 1e-6]
+            cells.append("–" if not w or rows[-1]["t_star"] < hi - 1e-6 else " / ".join(
+                "%.2f" % (sum(r["wet_%g" % a] for r in w) / len(w)) for a in FACE_ALPHAS))
+        print("| %s | %s |" % (mesh, " | ".join(cells)))
+
+
+if __name__ == "__main__":
+    main()
