@@ -2,7 +2,11 @@
 the first layer (nearer the surface than Δx), those nearer than Δx/2 (the lattice's first row;
 closer means pressed against the wall) and those behind the surface (inside the body), and the
 smallest distance, in Δx. A diagnostic of the wall's hold on the fluid: the heat a Dirichlet
-body gives a particle grows as it comes closer (module `scheme::energy`).
+body gives a particle grows as it comes closer (module `scheme::energy`). And how much of the
+body is wet: `wet_share`, the share of the surface, cut into arcs of 2Δx, whose arc holds a
+first-layer particle (the counterpart of interFoam's share of body faces whose cell holds water,
+`openfoam_ref/dam_break_cylinder/wet_table.py --faces`), and `first_layer_fill`, the first layer's
+count over that of a full first row, 2π(R + Δx/2)/Δx.
 
     python analysis/near_wall.py RUN_DIR [--body 0] [--out near_wall.csv]
 
@@ -24,11 +28,19 @@ from common import read_case, read_frame, read_pvd  # noqa: E402
 
 def packing(x, y, center, radius: float, dx: float) -> Dict[str, float]:
     """Counts of fluid particles at (x, y) by their distance d from the circle's surface."""
-    d = (np.hypot(np.asarray(x) - center[0], np.asarray(y) - center[1]) - radius) / dx
+    rx, ry = np.asarray(x, dtype=float) - center[0], np.asarray(y, dtype=float) - center[1]
+    d = (np.hypot(rx, ry) - radius) / dx
+    arcs = max(4, int(round(math.pi * radius / dx)))  # arcs of about 2Δx
+    full_row = 2.0 * math.pi * (radius + 0.5 * dx) / dx
     if d.size == 0:
-        return {"first_layer": 0, "closer_than_half": 0, "inside": 0, "min_d_dx": math.nan}
-    return {"first_layer": int(np.sum(d < 1.0)), "closer_than_half": int(np.sum(d < 0.5)),
-            "inside": int(np.sum(d < 0.0)), "min_d_dx": float(d.min())}
+        return {"first_layer": 0, "closer_than_half": 0, "inside": 0, "min_d_dx": math.nan,
+                "wet_share": 0.0, "first_layer_fill": 0.0}
+    first = d < 1.0
+    arc = np.floor((np.arctan2(ry[first], rx[first]) + math.pi) / (2.0 * math.pi) * arcs)
+    wet = np.unique(np.clip(arc, 0, arcs - 1)).size
+    return {"first_layer": int(np.sum(first)), "closer_than_half": int(np.sum(d < 0.5)),
+            "inside": int(np.sum(d < 0.0)), "min_d_dx": float(d.min()),
+            "wet_share": wet / arcs, "first_layer_fill": float(np.sum(first)) / full_row}
 
 
 def body_of(case: dict, b: int):
@@ -65,7 +77,8 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default=None, help="CSV to write (default: print)")
     a = ap.parse_args(argv)
     rows = run_packing(a.run, a.body)
-    cols = ["t", "t_star", "first_layer", "closer_than_half", "inside", "min_d_dx"]
+    cols = ["t", "t_star", "first_layer", "closer_than_half", "inside", "min_d_dx", "wet_share",
+            "first_layer_fill"]
     fh = open(a.out, "w", newline="") if a.out else sys.stdout
     w = csv.DictWriter(fh, fieldnames=cols)
     w.writeheader()

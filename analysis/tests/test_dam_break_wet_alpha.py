@@ -112,3 +112,27 @@ def test_body_wet_fractions_count_the_patch_cells_above_each_alpha(tmp_path):
     assert [float(rows[0][k]) for k in list(rows[0])[2:]] == [0, 0, 0, 0]
     assert float(rows[1]["t_star"]) == pytest.approx(dbc.tstar_of_t(0.5))
     assert [float(rows[1][k]) for k in list(rows[1])[2:]] == [0.5, 0.5, 1.0, 1.0]
+
+
+def test_window_mean_and_the_uptake_per_wetted_metre(tmp_path, capsys):
+    # rows at t* = 0, 0.5, ..., 9: share = t*/10 (time mean over [lo, hi] = (lo + hi)/20),
+    # heat_content = 1e8 t (J/m)
+    rows = [{"t": dbc.t_of_tstar(0.5 * k), "t_star": 0.5 * k, "share": 0.05 * k,
+             "heat_content": 1e8 * dbc.t_of_tstar(0.5 * k)} for k in range(19)]
+    assert abs(wet_table.window_mean(rows, "share", 2.43, 4.04) - (2.43 + 4.04) / 20) < 1e-12
+    assert wet_table.window_mean(rows, "share", 8.0, 9.5) is None
+    assert abs(wet_table._at(rows, "heat_content", 4.04) - 1e8 * dbc.t_of_tstar(4.04)) < 1e-4
+    # a repo with one SPH run: q = 100 MW/m over the wetted share of the perimeter
+    d = tmp_path / "results" / "dam_break_cylinder_isothermal_dx0.01"
+    d.mkdir(parents=True)
+    for name, cols in (("series.csv", ["t", "t_star", "heat_content"]),
+                       ("near_wall.csv", ["t", "t_star", "wet_share"])):
+        with open(d / name, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(cols)
+            for r in rows:
+                w.writerow([r["t"], r["t_star"], r["heat_content"] if "heat" in cols[2] else 0.5])
+    wet_table.wetted_length_table(str(tmp_path), {})
+    line = [x for x in capsys.readouterr().out.splitlines() if x.startswith("| SPH")][0]
+    per_metre = 100.0 / (2.0 * 3.141592653589793 * dbc.R_CYL * 0.5)
+    assert line.split(" | ")[1] == "0.50, %.0f" % per_metre

@@ -10,8 +10,11 @@ openfoam_ref/results/dam_break_cylinder/<mesh>/; other A: results/dam_break_cyli
 (D/dx = 10, 20): T_mean - 300 K at the snapshot t*, the mean heat flow into the cylinder over
 t* <= 8.90 and the heat-balance residual; the rise within each window between the t*; then,
 per mesh, the rise each A adds to the A = 0.99 run as a share of the SPH - interFoam
-(A = 0.99) difference at each t*; and the time mean of each body_wet.csv found (--faces) over
-the windows.
+(A = 0.99) difference at each t*; the time mean of each body_wet.csv found (--faces) over
+the windows; and, per window, the wet share and the heat per metre of wetted perimeter,
+∫q_0 dt / (πD ∫share dt), of the interFoam A = 0.99 runs (share of faces with alpha > 0.99, the
+faces that take heat there) and of the SPH runs with a near_wall.csv (wet_share,
+analysis/near_wall.py).
 --faces: from a run's work folder, the share of the cylinder's wall faces (patch body0, all
 of one size h/4) whose cell holds alpha > FACE_ALPHAS at every field write, into OUT_CSV
 (the flow, and so these shares, do not depend on A: the temperature is passive).
@@ -19,6 +22,7 @@ of one size h/4) whose cell holds alpha > FACE_ALPHAS at every field write, into
 import csv
 import glob
 import json
+import math
 import os
 import sys
 
@@ -195,6 +199,76 @@ def main():
             cells.append("–" if not w or rows[-1]["t_star"] < hi - 1e-6 else " / ".join(
                 "%.2f" % (sum(r["wet_%g" % a] for r in w) / len(w)) for a in FACE_ALPHAS))
         print("| %s | %s |" % (mesh, " | ".join(cells)))
+    wetted_length_table(root, dict(wet))
+
+
+def _rows(path):
+    return [dict((k, float(v)) for k, v in r.items()) for r in csv.DictReader(open(path))]
+
+
+def _at(rows, key, ts):
+    """key linear in t* between rows (None outside them)."""
+    for a, b in zip(rows[:-1], rows[1:]):
+        if a["t_star"] <= ts <= b["t_star"]:
+            w = (ts - a["t_star"]) / (b["t_star"] - a["t_star"]) if b["t_star"] > a["t_star"] else 0.0
+            return a[key] + w * (b[key] - a[key])
+    if rows and abs(rows[-1]["t_star"] - ts) < 1e-3:
+        return rows[-1][key]
+    return None
+
+
+def window_mean(rows, key, lo, hi):
+    """Time mean of key over lo <= t* <= hi (trapezoid on the rows and the interpolated ends;
+    None when the rows do not cover the window)."""
+    ends = [_at(rows, key, lo), _at(rows, key, hi)]
+    if None in ends:
+        return None
+    pts = [(lo, ends[0])] + [(r["t_star"], r[key]) for r in rows if lo < r["t_star"] < hi] + [(hi, ends[1])]
+    return sum(0.5 * (u[1] + v[1]) * (v[0] - u[0]) for u, v in zip(pts[:-1], pts[1:])) / (hi - lo)
+
+
+def wetted_length_table(root, wet):
+    """Wet share and heat per metre of wetted perimeter per window (see the module text): the
+    heat is the rise of heat_content over the window (one body: the body's heat)."""
+    perimeter = 2.0 * math.pi * dbc.R_CYL
+    runs = []
+    for mesh in MESHES:
+        if mesh not in wet:
+            continue
+        shares = _rows(wet[mesh])
+        base = os.path.join(root, "openfoam_ref/results/dam_break_cylinder", mesh, "series.csv")
+        if os.path.isfile(base):
+            runs.append(("interFoam %s, A = 0.99" % mesh, _rows(base), shares, "wet_0.99"))
+        for p in sorted(glob.glob(os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet",
+                                               mesh + "_a*", "series.csv")), reverse=True):
+            a = float(os.path.basename(os.path.dirname(p)).split("_a")[1])
+            if "wet_%g" % a in shares[0]:
+                runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(p), shares, "wet_%g" % a))
+    for ddx, dx in SPH_DX:
+        d = os.path.join(root, "results", "dam_break_cylinder_isothermal_dx%s" % dx)
+        if os.path.isfile(os.path.join(d, "near_wall.csv")):
+            runs.append(("SPH isothermal, D/Δx = %d" % ddx, _rows(os.path.join(d, "series.csv")),
+                         _rows(os.path.join(d, "near_wall.csv")), "wet_share"))
+    if not runs:
+        return
+    print()
+    print("Per window of t*: the cylinder's wet share (time mean; interFoam: faces whose cell "
+          "holds alpha > A, the faces that take heat; SPH: wet_share of near_wall.csv) and the "
+          "heat per metre of wetted perimeter, ΔQ / (2πR Δt share) (MW/m²):")
+    print()
+    print("| run | " + " | ".join("%.2f–%.2f" % w for w in zip([0.0] + T_STARS[:-1], T_STARS)) + " |")
+    print("|---|" + "---|" * len(T_STARS))
+    for label, q, shares, key in runs:
+        cells = []
+        for lo, hi in zip([0.0] + T_STARS[:-1], T_STARS):
+            q0, q1, share = _at(q, "heat_content", lo), _at(q, "heat_content", hi), window_mean(shares, key, lo, hi)
+            if None in (q0, q1, share):
+                cells.append("–")
+                continue
+            span = dbc.t_of_tstar(hi) - dbc.t_of_tstar(lo)
+            cells.append("%.2f, %s" % (share, "%.0f" % ((q1 - q0) / (perimeter * span * share) / 1e6)
+                                       if share > 0 else "–"))
+        print("| %s | %s |" % (label, " | ".join(cells)))
 
 
 if __name__ == "__main__":
