@@ -6,8 +6,8 @@
 
 Markdown tables to stdout: for every interFoam run of dam_break_cylinder (A = 0.99:
 openfoam_ref/results/dam_break_cylinder/<mesh>/; other A: results/dam_break_cylinder_wet/
-<mesh>_a<A>/) and the SPH runs results/dam_break_cylinder{,_isothermal}_dx0.0{2,1}/
-(D/dx = 10, 20): T_mean - 300 K at the snapshot t*, the mean heat flow into the cylinder over
+<mesh>_a<A>/) and the SPH runs results/dam_break_cylinder{,_isothermal}_dx{0.02,0.01,0.005}/
+(D/dx = 10, 20, 40; those found; a run that ends early gives – after its end): T_mean - 300 K at the snapshot t*, the mean heat flow into the cylinder over
 t* <= 8.90 and the heat-balance residual; the rise within each window between the t*; then,
 per mesh, the rise each A adds to the A = 0.99 run as a share of the SPH - interFoam
 (A = 0.99) difference at each t*; the time mean of each body_wet.csv found (--faces) over
@@ -35,7 +35,7 @@ T_STARS = [2.43, 4.04, 5.82, 6.79, 8.90]
 T_STAR_END = 8.90
 MESHES = ["coarse", "medium", "fine"]
 SPH = [("SPH carried", "dam_break_cylinder"), ("SPH isothermal", "dam_break_cylinder_isothermal")]
-SPH_DX = [(10, "0.02"), (20, "0.01")]
+SPH_DX = [(10, "0.02"), (20, "0.01"), (40, "0.005")]
 FACE_ALPHAS = [0.99, 0.5, 0.1, 0.01]
 
 
@@ -107,8 +107,10 @@ def sph_row(path):
             return rows[-1][key]
         return None
 
-    rise = [at("t_mean", ts) - dbc.T_REF for ts in T_STARS]
+    rise = [None if at("t_mean", ts) is None else at("t_mean", ts) - dbc.T_REF for ts in T_STARS]
     supplied, heat = at("heat_supplied", T_STAR_END), at("heat_content", T_STAR_END)
+    if supplied is None:  # a run that ends before t* = 8.90
+        return rise, None, None
     t_end = min(dbc.t_of_tstar(T_STAR_END), rows[-1]["t"])
     return rise, supplied / t_end, (heat - supplied) / supplied
 
@@ -147,8 +149,9 @@ def main():
             rise, q, err = sph_row(p)
             sph[(label, ddx)] = rise
             windows.append(("%s, D/Δx = %d" % (label, ddx), "–", rise))
-            print("| %s, D/Δx = %d | – | %s | %.2f | %+.1e %% |" % (
-                label, ddx, " | ".join(_k(v) for v in rise), q / 1e6, 100 * err))
+            print("| %s, D/Δx = %d | – | %s | %s | %s |" % (
+                label, ddx, " | ".join(_k(v) for v in rise), "–" if q is None else "%.2f" % (q / 1e6),
+                "–" if err is None else "%+.1e %%" % (100 * err)))
     print()
     print("Rise of T_mean (K) within each window of t*:")
     print()
