@@ -96,16 +96,10 @@ def sph_row(path):
     """The same from an SPH series.csv: t_mean linear in t* between rows (a run that ends
     short of a t* by less than 1e-3 gives its last row), mean q_0 = heat_supplied / t at
     t* = 8.90, residual (heat_content - heat_supplied) / heat_supplied there."""
-    rows = [dict((k, float(v)) for k, v in r.items()) for r in csv.DictReader(open(path))]
+    rows = _rows(path)
 
     def at(key, ts):
-        for a, b in zip(rows[:-1], rows[1:]):
-            if a["t_star"] <= ts <= b["t_star"]:
-                w = (ts - a["t_star"]) / (b["t_star"] - a["t_star"])
-                return a[key] + w * (b[key] - a[key])
-        if abs(rows[-1]["t_star"] - ts) < 1e-3:
-            return rows[-1][key]
-        return None
+        return _at(rows, key, ts)
 
     rise = [None if at("t_mean", ts) is None else at("t_mean", ts) - dbc.T_REF for ts in T_STARS]
     supplied, heat = at("heat_supplied", T_STAR_END), at("heat_content", T_STAR_END)
@@ -195,7 +189,7 @@ def main():
     print("| mesh | " + " | ".join("%.2f–%.2f" % w for w in zip([0.0] + T_STARS[:-1], T_STARS)) + " |")
     print("|---|" + "---|" * len(T_STARS))
     for mesh, p in wet:
-        rows = [dict((k, float(v)) for k, v in r.items()) for r in csv.DictReader(open(p))]
+        rows = _rows(p)
         cells = []
         for lo, hi in zip([0.0] + T_STARS[:-1], T_STARS):
             w = [r for r in rows if lo < r["t_star"] <= hi + 1e-6]
