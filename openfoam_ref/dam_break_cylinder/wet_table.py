@@ -53,17 +53,20 @@ def patch_cells(case_dir, patch):
 
 
 def body_wet_fractions(case_dir, out_csv, patch="body0"):
-    """Write t, t_star and wet_<A> (the share of the patch's faces whose cell holds
-    alpha > A, A in FACE_ALPHAS) at every field write of the run in case_dir."""
+    """Write t, t_star, wet_<A> (the share of the patch's faces whose cell holds
+    alpha > A, A in FACE_ALPHAS) and alpha_mean (the mean alpha of those cells, clipped to
+    [0, 1]: the heated share of the rule without a threshold, A = 1) at every field write of the
+    run in case_dir."""
     cells = patch_cells(case_dir, patch)
     n = len(post.read_field(os.path.join(case_dir, "0/C")))
-    cols = ["t", "t_star"] + ["wet_%g" % a for a in FACE_ALPHAS]
+    cols = ["t", "t_star"] + ["wet_%g" % a for a in FACE_ALPHAS] + ["alpha_mean"]
     rows = []
     for t, d in post.time_dirs(case_dir):
         alpha = post.read_field(os.path.join(case_dir, d, "alpha.water"), n)
         row = {"t": t, "t_star": dbc.tstar_of_t(t)}
         for a in FACE_ALPHAS:
             row["wet_%g" % a] = sum(alpha[c] > a for c in cells) / len(cells)
+        row["alpha_mean"] = sum(min(1.0, max(0.0, alpha[c])) for c in cells) / len(cells)
         rows.append(row)
     post.write_csv(out_csv, cols, rows)
 
@@ -178,8 +181,11 @@ def main():
                 cells.append("%+.2f K of %+.2f K (%s)" % (
                     r - b, gap, "%.0f %%" % (100 * (r - b) / gap) if abs(gap) > 0.5 else "gap < 0.5 K"))
             print("| %s, %g | %s | %s |" % (mesh, a, label, " | ".join(cells)))
-    wet = [(mesh, p) for mesh in MESHES for p in sorted(glob.glob(os.path.join(
-        root, "openfoam_ref/results/dam_break_cylinder_wet", mesh + "_a*", "body_wet.csv")))[:1]]
+    # one body_wet.csv per mesh (the shares do not depend on A): the A = 0.99 run's, else an A run's
+    wet = [(mesh, p) for mesh in MESHES for p in (sorted(glob.glob(os.path.join(
+        root, "openfoam_ref/results/dam_break_cylinder", mesh, "body_wet.csv"))) + sorted(glob.glob(
+            os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet", mesh + "_a*",
+                         "body_wet.csv"))))[:1]]
     if not wet:
         return
     print()
@@ -239,8 +245,9 @@ def wetted_length_table(root, wet):
         for p in sorted(glob.glob(os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet",
                                                mesh + "_a*", "series.csv")), reverse=True):
             a = float(os.path.basename(os.path.dirname(p)).split("_a")[1])
-            if "wet_%g" % a in shares[0]:
-                runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(p), shares, "wet_%g" % a))
+            key = "alpha_mean" if a == 1.0 else "wet_%g" % a
+            if key in shares[0]:
+                runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(p), shares, key))
     for ddx, dx in SPH_DX:
         d = os.path.join(root, "results", "dam_break_cylinder_isothermal_dx%s" % dx)
         if os.path.isfile(os.path.join(d, "near_wall.csv")):
