@@ -58,19 +58,7 @@ def test_default_is_a_0_99_and_another_a_changes_only_the_wet_lines(tmp_path, sc
     assert all(a.startswith(("scale", "//")) for a, _ in ctl), ctl
 
 
-def test_a_1_heats_each_face_by_its_cells_alpha(tmp_path):
-    # A = 1: no threshold; the face takes the share alpha, D' = (rho_w - rho_a) kappa alpha
-    default = _case(tmp_path, "default")
-    one = _case(tmp_path, "a1", wet_alpha=1.0)
-    for f in dbc.TRANSPORTED:
-        a, b = default[os.path.join("0.orig", f)], one[os.path.join("0.orig", f)]
-        changed = [(x.strip(), y.strip()) for x, y in zip(a, b) if x != y]
-        assert changed == [('fractionExpr "pos(alpha.water - 0.99)";', 'fractionExpr "alpha.water";')]
-    ctl = one[os.path.join("system", "controlDict")]
-    assert any(x.strip() == "scale           %.10g;" % ((dbc.RHO_W - dbc.RHO_A) * dbc.KAPPA) for x in ctl)
-
-
-@pytest.mark.parametrize("a", [0.0, -0.1, 1.0001, 1.5])
+@pytest.mark.parametrize("a", [0.0, 1.0, -0.1, 1.5])
 def test_wet_alpha_outside_0_1_is_refused(tmp_path, a):
     with pytest.raises(ValueError, match="--wet-alpha"):
         dbc.write_case(str(tmp_path / "x"), "cylinder", 0.05, wet_alpha=a)
@@ -80,7 +68,7 @@ def test_run_script_refuses_wet_alpha_without_heat_and_out_of_range(tmp_path):
     run = [sys.executable, os.path.join(CASE_DIR, "run_dam_break.py"), "--mesh", "smoke"]
     env = dict(os.environ, OF_WORK_ROOT=str(tmp_path / "w"), OF_RESULTS_ROOT=str(tmp_path / "r"))
     for args, msg in ((["--case", "dam_break", "--wet-alpha", "0.5"], "has no heated patches"),
-                      (["--case", "dam_break_cylinder", "--wet-alpha", "1.5"], "must lie in (0, 1]")):
+                      (["--case", "dam_break_cylinder", "--wet-alpha", "1"], "must lie in (0, 1)")):
         p = subprocess.run(run + args, env=env, capture_output=True, text=True)
         assert p.returncode == 2 and msg in p.stderr, p.stderr
     assert not (tmp_path / "w").exists()

@@ -85,10 +85,7 @@ theta = 1 on faces whose cell holds water (alpha > A) and adiabatic elsewhere, s
 enters only where water touches the body; there D' = (rho_w - rho_a) kappa exactly, so the
 measured q_b = rho_w c_p kappa 700 int grad(theta).n dA is the applied flux. The wet threshold
 A is WET_ALPHA = 0.99 unless the run sets it (run_dam_break.py --wet-alpha); it also applies
-to the boundary condition of the cross-check routes below. A = 1 is the rule without a
-threshold: each heated face takes the share alpha of its cell's value 1 (valueFraction alpha,
-so the flux is alpha times that of a full cell) and D' = (rho_w - rho_a) kappa alpha, the
-limit of min(1, alpha/A) at A = 1: the water's part of a face conducts.
+to the boundary condition of the cross-check routes below.
 Numerics of the water route: limitedLinear01 convection, the matrix relaxed with factor 1 (as
 for every equation of the case: diagonal dominance, a small deferred-correction source) and
 theta clipped to [0, 1] after each step (limitFields): in cells of near-zero heat capacity
@@ -858,17 +855,15 @@ def controls(scene, wet_alpha=WET_ALPHA):
 
 def body_bc(wet_alpha=WET_ALPHA):
     """The temperature condition of the heated patches: theta = 1 on faces whose cell holds
-    alpha > wet_alpha, adiabatic elsewhere; at wet_alpha = 1 the value 1 with the fraction alpha
-    of the face's cell (the rule without a threshold)."""
-    frac = "alpha.water" if wet_alpha == 1.0 else "pos(alpha.water - %g)" % wet_alpha
+    alpha > wet_alpha, adiabatic elsewhere."""
     return ["type exprMixed;", "value uniform 0;", 'valueExpr "1";', 'gradientExpr "0";',
-            'fractionExpr "%s";' % frac]
+            'fractionExpr "pos(alpha.water - %g)";' % wet_alpha]
 
 
 def check_wet_alpha(wet_alpha):
-    """ValueError unless 0 < wet_alpha <= 1 (the wet threshold A; 1: no threshold)."""
-    if not 0.0 < wet_alpha <= 1.0:
-        raise ValueError("the wet threshold --wet-alpha must lie in (0, 1] (got %g)" % wet_alpha)
+    """ValueError unless 0 < wet_alpha < 1 (the wet threshold A)."""
+    if not 0.0 < wet_alpha < 1.0:
+        raise ValueError("the wet threshold --wet-alpha must lie in (0, 1) (got %g)" % wet_alpha)
 
 
 def write_case(case_dir, scene, h, t_end=None, max_co=0.5, max_dt=MAX_DT, wet_alpha=WET_ALPHA):
@@ -1094,7 +1089,7 @@ def main(argv=None):
     ap.add_argument("--max-co", type=float, default=0.5)
     ap.add_argument("--max-dt", type=float, default=MAX_DT)
     ap.add_argument("--wet-alpha", type=float, default=WET_ALPHA,
-                    help="wet threshold A of the heated faces and the water route's D' (1: no threshold)")
+                    help="wet threshold A of the heated faces and the water route's D'")
     a = ap.parse_args(argv)
     try:
         h = mesh_spacing(a.scene, a.mesh)

@@ -412,15 +412,14 @@ def front_at_t_stars(rows, t_stars, key="front_x", tkey="t_star"):
 def temperature(route, wet_alpha):
     """metrics.json "temperature": the reference route of a run, wet threshold wet_alpha."""
     a = "%g" % wet_alpha
-    faces = ("heated-body faces take the fraction alpha of the Dirichlet value" if wet_alpha == 1.0
-             else "heated-body faces Dirichlet only where alpha > %s" % a)
     if route == "water":
         return ("scalarTransport of theta = (T-300)/700 carried by the water mass only: "
                 "d((rho_w - rho_a) alpha theta)/dt + div((rho_w - rho_a) alphaPhi theta) "
                 "= div(D grad theta), D = (rho_w - rho_a) kappa min(1, alpha/%s) "
-                "(floor %g of it in the air); %s; the air holds no heat" % (a, dbc.DAIR_FRACTION, faces))
+                "(floor %g of it in the air); heated-body faces Dirichlet only where "
+                "alpha > %s; the air holds no heat" % (a, dbc.DAIR_FRACTION, a))
     return ("scalarTransport of theta = (T-300)/700 with the mass flux rhoPhi, "
-            "D = rho_w kappa; %s" % faces)
+            "D = rho_w kappa; heated-body faces Dirichlet only where alpha > %s" % a)
 
 
 def wet_alpha_of(info):

@@ -11,8 +11,7 @@ Scratch: $OF_WORK_ROOT/CASE-MESH/ (heat_pool: CASE-VARIANT-MESH/; default openfo
 Results: $OF_RESULTS_ROOT/CASE/MESH/ (heat_pool: CASE/VARIANT/MESH/; default
 openfoam_ref/results/). --max-dt other than the default 0.01 s appends _dt<DT> to MESH in both.
 --wet-alpha A (heated scenes; default 0.99): the heated faces take heat where their cell holds
-alpha > A, and the water route's diffusivity is (rho_w - rho_a) kappa min(1, alpha/A) (A = 1:
-each heated face takes the share alpha of its cell, D' = (rho_w - rho_a) kappa alpha); another
+alpha > A, and the water route's diffusivity is (rho_w - rho_a) kappa min(1, alpha/A); another
 A appends _a<A> to MESH in both and puts the results under CASE_wet/ (so that the comparisons
 that read every mesh folder of CASE/ keep to the default set-up).
 
@@ -108,7 +107,7 @@ def main(argv=None):
     ap.add_argument("--max-dt", type=float, default=dbc.MAX_DT, help="maxDeltaT (s)")
     ap.add_argument("--wet-alpha", type=float, default=dbc.WET_ALPHA,
                     help="wet threshold A of the heated faces and the water route's D' "
-                         "(heated scenes, 0 < A <= 1, 1: no threshold; default %g)" % dbc.WET_ALPHA)
+                         "(heated scenes, 0 < A < 1; default %g)" % dbc.WET_ALPHA)
     ap.add_argument("--no-vtk", action="store_true")
     ap.add_argument("--extract-only", action="store_true")
     a = ap.parse_args(argv)

@@ -12,8 +12,8 @@ t* <= 8.90 and the heat-balance residual; the rise within each window between th
 per mesh, the rise each A adds to the A = 0.99 run as a share of the SPH - interFoam
 (A = 0.99) difference at each t*; the time mean of each body_wet.csv found (--faces) over
 the windows; and, per window, the wet share and the heat per metre of wetted perimeter,
-∫q_0 dt / (πD ∫share dt), of the interFoam A = 0.99 runs (share of faces with alpha > 0.99, the
-faces that take heat there) and of the SPH runs with a near_wall.csv (wet_share,
+∫q_0 dt / (πD ∫share dt), of the interFoam runs (share of faces with alpha > A, the faces that
+take heat there) and of the SPH runs with a near_wall.csv (wet_share,
 analysis/near_wall.py).
 --faces: from a run's work folder, the share of the cylinder's wall faces (patch body0, all
 of one size h/4) whose cell holds alpha > FACE_ALPHAS at every field write, into OUT_CSV
@@ -54,9 +54,8 @@ def patch_cells(case_dir, patch):
 
 def body_wet_fractions(case_dir, out_csv, patch="body0"):
     """Write t, t_star, wet_<A> (the share of the patch's faces whose cell holds
-    alpha > A, A in FACE_ALPHAS) and alpha_mean (the mean alpha of those cells, clipped to
-    [0, 1]: the heated share of the rule without a threshold, A = 1) at every field write of the
-    run in case_dir."""
+    alpha > A, A in FACE_ALPHAS) and alpha_mean (the mean alpha of the patch's cells, clipped to
+    [0, 1]) at every field write of the run in case_dir."""
     cells = patch_cells(case_dir, patch)
     n = len(post.read_field(os.path.join(case_dir, "0/C")))
     cols = ["t", "t_star"] + ["wet_%g" % a for a in FACE_ALPHAS] + ["alpha_mean"]
@@ -245,9 +244,8 @@ def wetted_length_table(root, wet):
         for p in sorted(glob.glob(os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet",
                                                mesh + "_a*", "series.csv")), reverse=True):
             a = float(os.path.basename(os.path.dirname(p)).split("_a")[1])
-            key = "alpha_mean" if a == 1.0 else "wet_%g" % a
-            if key in shares[0]:
-                runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(p), shares, key))
+            if "wet_%g" % a in shares[0]:
+                runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(p), shares, "wet_%g" % a))
     for ddx, dx in SPH_DX:
         d = os.path.join(root, "results", "dam_break_cylinder_isothermal_dx%s" % dx)
         if os.path.isfile(os.path.join(d, "near_wall.csv")):
