@@ -99,12 +99,8 @@ def sph_row(path):
     short of a t* by less than 1e-3 gives its last row), mean q_0 = heat_supplied / t at
     t* = 8.90, residual (heat_content - heat_supplied) / heat_supplied there."""
     rows = _rows(path)
-
-    def at(key, ts):
-        return _at(rows, key, ts)
-
-    rise = [None if at("t_mean", ts) is None else at("t_mean", ts) - dbc.T_REF for ts in T_STARS]
-    supplied, heat = at("heat_supplied", T_STAR_END), at("heat_content", T_STAR_END)
+    rise = [None if v is None else v - dbc.T_REF for v in (_at(rows, "t_mean", ts) for ts in T_STARS)]
+    supplied, heat = _at(rows, "heat_supplied", T_STAR_END), _at(rows, "heat_content", T_STAR_END)
     if supplied is None:  # a run that ends before t* = 8.90
         return rise, None, None
     t_end = min(dbc.t_of_tstar(T_STAR_END), rows[-1]["t"])
@@ -181,10 +177,12 @@ def main():
                     r - b, gap, "%.0f %%" % (100 * (r - b) / gap) if abs(gap) > 0.5 else "gap < 0.5 K"))
             print("| %s, %g | %s | %s |" % (mesh, a, label, " | ".join(cells)))
     # one body_wet.csv per mesh (the shares do not depend on A): the A = 0.99 run's, else an A run's
-    wet = [(mesh, p) for mesh in MESHES for p in (sorted(glob.glob(os.path.join(
-        root, "openfoam_ref/results/dam_break_cylinder", mesh, "body_wet.csv"))) + sorted(glob.glob(
-            os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet", mesh + "_a*",
-                         "body_wet.csv"))))[:1]]
+    wet = []
+    for mesh in MESHES:
+        base = os.path.join(root, "openfoam_ref/results/dam_break_cylinder", mesh, "body_wet.csv")
+        found = ([base] if os.path.isfile(base) else []) + sorted(glob.glob(os.path.join(
+            root, "openfoam_ref/results/dam_break_cylinder_wet", mesh + "_a*", "body_wet.csv")))
+        wet += [(mesh, found[0])] if found else []
     if not wet:
         return
     print()
