@@ -43,7 +43,7 @@ fn bench(c: &mut Criterion) {
             })
         });
         let mut sc = Scheme::new(&s);
-        g.bench_with_input(BenchmarkId::new("full_evaluation", n), &n, |b, _| b.iter(|| sc.evaluate(&mut s, true).unwrap()));
+        g.bench_with_input(BenchmarkId::new("full_evaluation", n), &n, |b, _| b.iter(|| sc.evaluate(&mut s, thermosph::scheme::Stage::Start).unwrap()));
     }
     g.finish();
 }

@@ -294,6 +294,24 @@ pub struct Numerics {
     /// Fixed time step (optional); it must satisfy every stability limit.
     #[serde(default)]
     pub dt: Option<f64>,
+    /// Time integration (module `integrator`): `midpoint` (two evaluations of the rates per
+    /// step) or `verlet` (velocity Verlet, kick–drift–kick: one evaluation per step).
+    #[serde(default, skip_serializing_if = "TimeIntegration::is_midpoint")]
+    pub integrator: TimeIntegration,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TimeIntegration {
+    #[default]
+    Midpoint,
+    Verlet,
+}
+
+impl TimeIntegration {
+    fn is_midpoint(&self) -> bool {
+        *self == TimeIntegration::Midpoint
+    }
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, Default)]
@@ -475,6 +493,14 @@ impl Case {
     /// Parses TOML text; unknown and missing keys, wrong types and non-TOML text are errors
     /// that name the key.
     pub fn parse(text: &str) -> Result<Case, CaseError> {
+        let case = Case::parse_unvalidated(text)?;
+        case.validate()?;
+        Ok(case)
+    }
+
+    /// The case file read into a `Case` (unknown keys and wrong types refused) without the
+    /// checks of `validate`, for a caller that changes keys first (the command line's `--dx`).
+    pub fn parse_unvalidated(text: &str) -> Result<Case, CaseError> {
         let de = toml::Deserializer::new(text);
         let case: Case = serde_path_to_error::deserialize(de).map_err(|e| {
             let key = e.path().to_string();
@@ -482,7 +508,6 @@ impl Case {
             let inner = inner.trim().replace('\n', "\n  ");
             CaseError { key: if key == "." { String::new() } else { key }, message: inner }
         })?;
-        case.validate()?;
         Ok(case)
     }
 
@@ -610,6 +635,11 @@ impl Case {
         self.validate_output()?;
         self.validate_fluid()?;
         self.validate_open_boundaries()?;
+        if self.numerics.integrator == TimeIntegration::Verlet && !self.open_boundary.is_empty() {
+            // a crossing turns a buffer particle into fluid between the evaluation and the kick
+            // that uses it (module `integrator`)
+            return err("numerics.integrator", "\"verlet\" does not run with open boundaries ([[open_boundary]]); use \"midpoint\"");
+        }
         self.validate_bodies()?;
         self.validate_speeds_and_dt()
     }

@@ -1,23 +1,43 @@
-//! Time stepping: the explicit midpoint rule (second-order Runge–Kutta), two evaluations of
-//! the rates per step. It is second order for positions, velocities, densities and
-//! temperatures alike, and half the cost of the RK4 of the δ-SPH papers. Shifting (eq. 12)
-//! moves the particles after the step, from the sums of the second evaluation.
+//! Time stepping (`numerics.integrator`), second order for positions, velocities, densities
+//! and temperatures alike:
+//! - `midpoint`: the explicit midpoint rule (second-order Runge–Kutta), two evaluations of the
+//!   rates per step, half the cost of the RK4 of the δ-SPH papers;
+//! - `verlet`: velocity Verlet (kick–drift–kick) with one evaluation per step. From the rates
+//!   R^n at the step's start, v^{n+½} = v^n + ½dt a^n (ρ, T alike), x^{n+1} = x^n + dt v^{n+½};
+//!   the rates R^{n+1} are evaluated at x^{n+1} with the Euler prediction v^{n+½} + ½dt a^n
+//!   (error O(dt²), so the step stays second order), and v^{n+1} = v^{n+½} + ½dt a^{n+1}. R^{n+1}
+//!   serves as the next step's start (taken before the shift moves the particles by a small
+//!   fraction of Δx), so only a reordering, a removal or a resume evaluates again. Rates of the
+//!   positions alone would make it the symplectic leapfrog; the acoustic mode, though, couples
+//!   ρ and u directly, and on it the rule amplifies per step more than the midpoint rule
+//!   (1 + 2.4·10⁻³ against 1 + 1.0·10⁻³ at ω dt = 0.3): the same answers at `cfl` = 0.25,
+//!   unstable at 0.75 (docs/method.md, "Time integration").
+//!
+//! The midpoint rule reads pass 1 (L_i, ⟨∇ρ⟩ᴸ) of the step's start at the midpoint, an O(dt)
+//! lag in the δ-term; Verlet takes pass 1 at its one evaluation.
+//!
+//! Shifting (eq. 12) moves the particles after the step, from the sums of the last evaluation
+//! (the midpoint, or R^{n+1}).
 //!
 //! Time-step limits (SPEC §1): acoustic `cfl h/(c0 + U_max)`, viscous `0.125 h²/ν`,
 //! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ`.
 
-use crate::case::{DtLimits, ShiftedTemperature};
+use crate::case::{DtLimits, ShiftedTemperature, TimeIntegration};
 use crate::scene::{nearest_wall, Scene};
-use crate::scheme::{shifting, Scheme};
+use crate::scheme::{shifting, Scheme, Stage};
 use rayon::prelude::*;
 
 pub fn dt_limits(s: &Scene, u_max: f64, a_max: f64) -> DtLimits {
     s.case.limits(s.kernel.h, s.eos.c0, u_max, a_max)
 }
 
-/// Saved state at the start of a step.
+/// Saved state at the start of a step (midpoint), or at its half kick (Verlet).
 #[derive(Default)]
 pub struct Integrator {
+    /// Verlet: `Scheme::rates` and `body_loads` hold R^n of the current state.
+    rates_current: bool,
+    /// Verlet: the body heat flows of R^n, for the trapezoid of the heat through each body.
+    heat_start: Vec<f64>,
     x0: Vec<f64>,
     y0: Vec<f64>,
     vx0: Vec<f64>,
@@ -43,9 +63,22 @@ impl Integrator {
         (u2.sqrt(), a2.sqrt())
     }
 
-    /// Evaluates the rates at the current state and returns the stable dt (limits recorded).
+    /// After the particles were reordered, inserted or removed: the next step evaluates anew.
+    pub fn invalidate(&mut self) {
+        self.rates_current = false;
+    }
+
+    /// Evaluates the rates at the current state (Verlet: unless the last step's evaluation
+    /// holds them) and returns the stable dt (limits recorded).
     pub fn prepare(&mut self, s: &mut Scene, sc: &mut Scheme) -> Result<f64, String> {
-        sc.evaluate(s, true)?;
+        match s.case.numerics.integrator {
+            TimeIntegration::Midpoint => sc.evaluate(s, Stage::Start)?,
+            TimeIntegration::Verlet if !self.rates_current => {
+                sc.evaluate(s, Stage::Whole)?;
+                self.rates_current = true;
+            }
+            TimeIntegration::Verlet => {}
+        }
         let (u, a) = Self::maxima(s, sc);
         if !u.is_finite() || !a.is_finite() {
             return Err(format!("non-finite velocity or acceleration at t = {:.6e} (max |u| = {u}, max |a| = {a})", s.t));
@@ -66,8 +99,19 @@ impl Integrator {
         }
     }
 
-    /// One midpoint step of length dt; `prepare` must have evaluated the rates at this state.
+    /// One step of length dt; `prepare` must have given the rates at this state.
     pub fn step(&mut self, s: &mut Scene, sc: &mut Scheme, dt: f64) -> Result<(), String> {
+        match s.case.numerics.integrator {
+            TimeIntegration::Midpoint => self.midpoint(s, sc, dt)?,
+            TimeIntegration::Verlet => self.verlet(s, sc, dt)?,
+        }
+        self.finish_step(s, sc);
+        Ok(())
+    }
+
+    /// The midpoint rule: the half step with the rates at t, the rates at t + dt/2, the full
+    /// step from the saved state with them.
+    fn midpoint(&mut self, s: &mut Scene, sc: &mut Scheme, dt: f64) -> Result<(), String> {
         let f = &mut s.fluid;
         for (dst, src) in [(&mut self.x0, &f.x), (&mut self.y0, &f.y), (&mut self.vx0, &f.vx), (&mut self.vy0, &f.vy), (&mut self.rho0, &f.rho)] {
             dst.clear();
@@ -80,7 +124,7 @@ impl Integrator {
         // half step with the rates at t
         self.advance(s, sc, 0.5 * dt);
         s.t += 0.5 * dt;
-        sc.evaluate(s, false)?;
+        sc.evaluate(s, Stage::Midpoint)?;
         // heat through each body over the step, from the midpoint flows the step applies
         for (acc, l) in sc.heat_integral.iter_mut().zip(&sc.body_loads) {
             *acc += dt * l.heat;
@@ -88,6 +132,76 @@ impl Integrator {
         // full step from the saved state with the midpoint rates
         self.advance(s, sc, dt);
         s.t += 0.5 * dt;
+        Ok(())
+    }
+
+    /// Velocity Verlet (module doc): half kick and drift with R^n, R^{n+1} at the predicted
+    /// state, the second half kick. The saved arrays hold the half-kicked v, ρ, T.
+    fn verlet(&mut self, s: &mut Scene, sc: &mut Scheme, dt: f64) -> Result<(), String> {
+        let h = 0.5 * dt;
+        let eos = s.eos;
+        let f = &mut s.fluid;
+        let rates = &sc.rates;
+        let n = f.len();
+        for v in [&mut self.vx0, &mut self.vy0, &mut self.rho0] {
+            v.resize(n, 0.0);
+        }
+        let (vxh, vyh, rhoh) = (&mut self.vx0, &mut self.vy0, &mut self.rho0);
+        f.x.par_iter_mut()
+            .zip(f.y.par_iter_mut())
+            .zip(f.vx.par_iter_mut().zip(f.vy.par_iter_mut()))
+            .zip(f.rho.par_iter_mut().zip(f.p.par_iter_mut()))
+            .zip(vxh.par_iter_mut().zip(vyh.par_iter_mut()).zip(rhoh.par_iter_mut()))
+            .enumerate()
+            .for_each(|(i, ((((x, y), (vx, vy)), (rho, p)), ((vxh, vyh), rhoh)))| {
+                let r = &rates[i];
+                *vxh = *vx + h * r.ax;
+                *vyh = *vy + h * r.ay;
+                *rhoh = *rho + h * r.drho;
+                *x += dt * *vxh;
+                *y += dt * *vyh;
+                // the Euler prediction of v, ρ at t + dt, where R^{n+1} is evaluated
+                *vx = *vxh + h * r.ax;
+                *vy = *vyh + h * r.ay;
+                *rho = *rhoh + h * r.drho;
+                *p = eos.pressure(*rho);
+            });
+        if let Some(t) = &mut f.temperature {
+            self.t0.resize(n, 0.0);
+            t.par_iter_mut().zip(self.t0.par_iter_mut()).enumerate().for_each(|(i, (t, th))| {
+                *th = *t + h * rates[i].dtemp;
+                *t = *th + h * rates[i].dtemp;
+            });
+        }
+        self.heat_start.clear();
+        self.heat_start.extend(sc.body_loads.iter().map(|l| l.heat));
+        s.t += dt;
+        sc.evaluate(s, Stage::Whole)?;
+        self.rates_current = true;
+        // heat through each body over the step: the trapezoid of the flows the kicks apply
+        for ((acc, l), q0) in sc.heat_integral.iter_mut().zip(&sc.body_loads).zip(&self.heat_start) {
+            *acc += h * (q0 + l.heat);
+        }
+        let f = &mut s.fluid;
+        let rates = &sc.rates;
+        let (vxh, vyh, rhoh) = (&self.vx0, &self.vy0, &self.rho0);
+        f.vx.par_iter_mut().zip(f.vy.par_iter_mut()).zip(f.rho.par_iter_mut().zip(f.p.par_iter_mut())).enumerate().for_each(|(i, ((vx, vy), (rho, p)))| {
+            let r = &rates[i];
+            *vx = vxh[i] + h * r.ax;
+            *vy = vyh[i] + h * r.ay;
+            *rho = rhoh[i] + h * r.drho;
+            *p = eos.pressure(*rho);
+        });
+        if let Some(t) = &mut f.temperature {
+            let th = &self.t0;
+            t.par_iter_mut().enumerate().for_each(|(i, t)| *t = th[i] + h * rates[i].dtemp);
+        }
+        Ok(())
+    }
+
+    /// After either rule: shifting, the wall guard, periodic images, removals at open sides,
+    /// crossings of open boundaries.
+    fn finish_step(&mut self, s: &mut Scene, sc: &mut Scheme) {
         if sc.terms.shifting {
             self.shift(s, sc);
         }
@@ -98,16 +212,17 @@ impl Integrator {
         if let Some(os) = &mut s.open_sides {
             if os.remove_escaped(&mut s.fluid, &s.eos) {
                 sc.lists.invalidate();
+                self.invalidate();
             }
         }
         if let Some(ob) = &mut s.open {
             // crossings change kinds only; a removal renumbers the set
             if ob.exchange(&mut s.fluid) {
                 sc.lists.invalidate();
+                self.invalidate();
             }
         }
         s.step += 1;
-        Ok(())
     }
 
     /// state = saved + dt·rates; positions move with the velocity of the evaluated state

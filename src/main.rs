@@ -138,7 +138,8 @@ fn main() -> ExitCode {
                 }
                 (None, None) => unreachable!("clap requires one"),
             };
-            let mut c = match run::load_case(&case) {
+            // validated once, after the overrides (a fixed dt is checked at the --dx it runs at)
+            let mut c = match run::load_case_unvalidated(&case) {
                 Ok(c) => c,
                 Err(e) => {
                     eprintln!("error: {e}");
@@ -151,8 +152,10 @@ fn main() -> ExitCode {
             if let Some(t) = t_end {
                 c.output.t_end = t;
             }
+            let overridden = dx.is_some() || t_end.is_some();
             if let Err(e) = c.validate().map_err(|e| e.to_string()).and_then(|_| sized(&c, allow_large).map(|_| ())) {
-                eprintln!("error: {case} with the command-line overrides: {e}");
+                let with = if overridden { " with the command-line overrides" } else { "" };
+                eprintln!("error: {case}{with}: {e}");
                 return ExitCode::from(2);
             }
             let result = match (resume, init_from) {

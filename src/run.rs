@@ -19,6 +19,13 @@ const NU_BINS: usize = 36;
 
 /// Reads a case from a TOML file path or the name of a shipped case.
 pub fn load_case(arg: &str) -> Result<Case, String> {
+    let case = load_case_unvalidated(arg)?;
+    case.validate().map_err(|e| format!("{arg}: {e}"))?;
+    Ok(case)
+}
+
+/// `load_case` without `Case::validate`, for a caller that overrides keys and validates after.
+pub fn load_case_unvalidated(arg: &str) -> Result<Case, String> {
     let path = std::path::Path::new(arg);
     let text = if path.is_file() {
         std::fs::read_to_string(path).map_err(|e| format!("cannot read {arg}: {e}"))?
@@ -28,7 +35,7 @@ pub fn load_case(arg: &str) -> Result<Case, String> {
         let names: Vec<&str> = cases::SHIPPED.iter().map(|(n, _)| *n).collect();
         return Err(format!("no case file or shipped case named `{arg}` (shipped: {})", names.join(", ")));
     };
-    Case::parse(&text).map_err(|e| format!("{arg}: {e}"))
+    Case::parse_unvalidated(&text).map_err(|e| format!("{arg}: {e}"))
 }
 
 #[derive(Clone, Debug)]
@@ -354,7 +361,10 @@ impl<'a> Run<'a> {
     fn at_output_time(&mut self, frame: bool) -> Result<Option<String>, String> {
         if let Some(ob) = &mut self.scene.open {
             match ob.pending(&self.scene.fluid) {
-                Ok(true) => self.scheme.lists.invalidate(),
+                Ok(true) => {
+                    self.scheme.lists.invalidate();
+                    self.integ.invalidate();
+                }
                 Ok(false) => {}
                 Err(e) => return Ok(Some(e)),
             }
@@ -364,6 +374,7 @@ impl<'a> Run<'a> {
                 return Ok(Some(e));
             }
             self.scheme.lists.invalidate();
+            self.integ.invalidate();
             self.checkpoint()?;
         }
         Ok(None)
@@ -485,6 +496,7 @@ impl<'a> Run<'a> {
         if self.scene.step.is_multiple_of(50) {
             self.scene.sort_fluid()?;
             self.scheme.lists.invalidate();
+            self.integ.invalidate();
         }
         let (t, t_end, step) = (self.scene.t, self.case.output.t_end, self.scene.step);
         let rate = (step - self.step0) as f64 / self.clock.elapsed().as_secs_f64();

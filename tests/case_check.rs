@@ -347,6 +347,15 @@ fn command_line_refuses_bad_sizes_and_steps() {
     let (code, msg) = run(&["run", zero.to_str().unwrap(), "--quiet"]);
     assert_eq!(code, Some(2));
     assert!(msg.contains("`numerics.dt`"), "{msg}");
+    // a fixed dt is checked at the spacing the run uses: above the limit at the file's dx
+    // (acoustic 9.1e-4 at Δx = 0.02), within it at --dx 0.05 (2.3e-3)
+    let fixed = dir.path().join("fixed.toml");
+    std::fs::write(&fixed, thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.25", "cfl = 0.25\ndt = 0.002")).unwrap();
+    let (code, msg) = run(&["run", fixed.to_str().unwrap(), "--t-end", "0.004", "--quiet", "--out", "fixed_dx"]);
+    assert_eq!(code, Some(2));
+    assert!(msg.contains("`numerics.dt`") && msg.contains("command-line overrides"), "{msg}");
+    let (code, msg) = run(&["run", fixed.to_str().unwrap(), "--dx", "0.05", "--t-end", "0.004", "--quiet", "--out", "fixed_dx"]);
+    assert_eq!(code, Some(0), "{msg}");
     // --resume of a folder without a run
     std::fs::create_dir(dir.path().join("empty")).unwrap();
     let (code, msg) = run(&["run", "--resume", "empty", "--quiet"]);

@@ -193,7 +193,7 @@ fn extrapolation_is_exact_for_fields_along_the_interface() {
         }
     }
     let mut sc = Scheme::new(&s);
-    sc.evaluate(&mut s, true).unwrap();
+    sc.evaluate(&mut s, thermosph::scheme::Stage::Start).unwrap();
     let (f, h, hgt) = (&s.fluid, s.kernel.h, case.domain.height);
     let mut checked = [0, 0];
     for i in (0..f.len()).filter(|&i| f.kind[i] == Kind::Buffer as u8) {
@@ -239,7 +239,7 @@ fn outflow_buffer_next_to_a_wall_moves_no_closer_to_it() {
             }
         }
         let mut sc = Scheme::new(&s);
-        sc.evaluate(&mut s, true).unwrap();
+        sc.evaluate(&mut s, thermosph::scheme::Stage::Start).unwrap();
         let f = &s.fluid;
         let mut held = 0;
         for i in (0..f.len()).filter(|&i| f.kind[i] == Kind::Buffer as u8 && f.x[i] > w) {

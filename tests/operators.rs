@@ -129,7 +129,7 @@ fn kernel_moments() {
     for (label, eps) in [("regular", 0.0), ("perturbed", 0.1)] {
         for hr in [1.2, 1.5, 2.0] {
             let (mut s, mut sc) = scene(&block_case(n, dx, hr, "normalised", Around::Nothing), eps, 12345);
-            sc.evaluate(&mut s, true).unwrap();
+            sc.evaluate(&mut s, thermosph::scheme::Stage::Start).unwrap();
             let k = s.kernel;
             let m2c = continuous_second_moment(&k);
             // the quadrature matches the closed form ∫ r² W dA = 5h²/9
@@ -211,7 +211,7 @@ fn scheme_laplacian(s: &mut Scene, sc: &mut Scheme, f: &dyn Fn(f64, f64) -> f64)
     for i in 0..temp.len() {
         temp[i] = f(s.fluid.x[i], s.fluid.y[i]);
     }
-    sc.evaluate(s, true).unwrap();
+    sc.evaluate(s, thermosph::scheme::Stage::Start).unwrap();
     (0..s.fluid.len()).map(|i| sc.rates[i].dtemp * s.fluid.rho[i]).collect()
 }
 
@@ -391,7 +391,7 @@ fn renormalised_gradient_linear() {
         for i in 0..s.fluid.len() {
             s.fluid.rho[i] = 1.0 + eps * (1.0 + a * s.fluid.x[i] + b * s.fluid.y[i]);
         }
-        sc.evaluate(&mut s, true).unwrap();
+        sc.evaluate(&mut s, thermosph::scheme::Stage::Start).unwrap();
         let mut e = [[0.0f64; 2]; 2]; // [interior, edge][renormalised, plain]
         for i in 0..s.fluid.len() {
             let gr = sc.grad_rho[i];
@@ -428,7 +428,7 @@ fn lambda_interior_and_edge() {
         let n = 40;
         let dx = 1.0 / n as f64;
         let (mut s, mut sc) = scene(&block_case(n, dx, hr, "normalised", Around::Nothing), 0.0, 1);
-        sc.evaluate(&mut s, true).unwrap();
+        sc.evaluate(&mut s, thermosph::scheme::Stage::Start).unwrap();
         let k = s.kernel;
         let f = &s.fluid;
         // the particle at lattice site (col, row)

@@ -57,7 +57,7 @@ fn lcg(s: &mut Lcg) -> f64 {
 /// the δ-term alone gives δ h c0 D_i, the volume relaxation alone its rate).
 fn density_rate(s: &mut Scene) -> Vec<f64> {
     let mut sc = Scheme::new(s);
-    sc.evaluate(s, true).unwrap();
+    sc.evaluate(s, thermosph::scheme::Stage::Start).unwrap();
     sc.rates.iter().map(|r| r.drho).collect()
 }
 
@@ -143,8 +143,8 @@ fn volume_relaxation_lowers_the_density_of_volumes_too_small() {
 /// Shifting displacement of eq. 12 at the midpoint evaluation, for a flow speed U.
 fn shifts(s: &mut Scene, u: f64) -> Vec<[f64; 2]> {
     let mut sc = Scheme::new(s);
-    sc.evaluate(s, true).unwrap();
-    sc.evaluate(s, false).unwrap();
+    sc.evaluate(s, thermosph::scheme::Stage::Start).unwrap();
+    sc.evaluate(s, thermosph::scheme::Stage::Midpoint).unwrap();
     let h = s.kernel.h;
     let scale = shifting::coefficient(s.case.numerics.shifting_cfl, u / s.eos.c0, h, sc.shift_limit);
     (0..s.fluid.len())
@@ -176,7 +176,7 @@ fn shifting_keeps_a_regular_lattice_and_spreads_a_clump() {
 fn free_surface_flags_the_edge_of_a_block_only() {
     let mut s = block(false, "free_surface = true");
     let mut sc = Scheme::new(&s);
-    sc.evaluate(&mut s, true).unwrap();
+    sc.evaluate(&mut s, thermosph::scheme::Stage::Start).unwrap();
     let (lo, hi) = (0.25, 0.75);
     let dx = s.dx;
     let mut missed = 0;

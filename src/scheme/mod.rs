@@ -24,6 +24,20 @@ pub use pair::Rates;
 use pair::{with_terms, FluidSide, GhostSide, Pair, PairTerm, Particle, Sums};
 use rayon::prelude::*;
 
+/// Which evaluation of a step `Scheme::evaluate` makes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// The start of a midpoint step: pass 1 and free-surface detection run, open-boundary
+    /// buffers may be flushed, no shifting sums.
+    Start,
+    /// The midpoint: pass 1's results of the start are kept (L_i, λ_i, ⟨∇ρ⟩ᴸ lag by dt/2), the
+    /// shifting sums (eq. 12) are taken.
+    Midpoint,
+    /// The one evaluation of a Verlet step: pass 1, free-surface detection and the shifting
+    /// sums (no open boundaries, so no flush).
+    Whole,
+}
+
 /// Which terms are on (from `[physics]`).
 #[derive(Clone, Copy, Debug)]
 pub struct Terms {
@@ -212,10 +226,9 @@ impl Scheme {
     /// Ghosts, pass 1 and pass 2 at the scene's current state. The grid and the neighbour
     /// lists are rebuilt when a particle has moved more than the skin allows (Verlet lists);
     /// a rebuild at the start of a step first flushes the open-boundary buffers (the particle
-    /// set may change only there).
-    /// `start`: the start of a step, where pass 1 and free-surface detection run; at the
-    /// midpoint their results are kept (L_i, λ_i, ⟨∇ρ⟩ᴸ lag by dt/2).
-    pub fn evaluate(&mut self, s: &mut Scene, start: bool) -> Result<(), String> {
+    /// set may change only there). What runs depends on the `Stage`.
+    pub fn evaluate(&mut self, s: &mut Scene, stage: Stage) -> Result<(), String> {
+        let start = stage != Stage::Midpoint;
         let fresh = self.lists.stale(s, start);
         let mut clock = std::time::Instant::now();
         let mut lap = |k: usize, ps: &mut [f64; 5]| {
@@ -223,7 +236,7 @@ impl Scheme {
             ps[k] += (now - clock).as_secs_f64();
             clock = now;
         };
-        if fresh && start {
+        if fresh && stage == Stage::Start {
             if let Some(ob) = &mut s.open {
                 // removal and creation in the buffers, deferred to this rebuild
                 ob.flush(&mut s.fluid)?;
@@ -260,7 +273,7 @@ impl Scheme {
             }
         }
         self.gather_pair_sides(s);
-        self.pass_rates(s, !start, self.load_ghost.iter().any(|&b| b));
+        self.pass_rates(s, stage != Stage::Start, self.load_ghost.iter().any(|&b| b));
         if let Some(ob) = &s.open {
             // buffer particles keep their values and move at their velocity, unshifted
             for i in ob.buffer_particles() {

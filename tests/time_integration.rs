@@ -1,0 +1,96 @@
+//! Time integration (`numerics.integrator`, module `integrator`): both rules converge at second
+//! order in dt; velocity Verlet resumes bit for bit, does not depend on the thread count, closes
+//! the heat balance to round-off and refuses open boundaries with a named error.
+
+mod common;
+use common::{column, opts, shipped, whole_and_resumed};
+use thermosph::case::{Case, TimeIntegration};
+
+/// The Taylor–Green vortex at L/Δx = 20 with a fixed dt to t = 0.2, shifting off (its strength
+/// per unit of time depends on dt, module `shifting`): kinetic and elastic energy at the end.
+fn taylor_green_at(integrator: TimeIntegration, delta_sph: bool, dt: f64) -> [f64; 2] {
+    let mut c = shipped("taylor_green");
+    c.numerics.dx = 0.05;
+    c.numerics.dt = Some(dt);
+    c.numerics.integrator = integrator;
+    c.physics.shifting = false;
+    c.physics.delta_sph = delta_sph;
+    c.output.t_end = 0.2;
+    c.output.interval = 0.2;
+    c.output.frame_every = 0;
+    let dir = tempfile::tempdir().unwrap();
+    thermosph::run::run(&c, &opts(&dir)).unwrap();
+    let s = std::fs::read_to_string(dir.path().join("run/series.csv")).unwrap();
+    [*column(&s, "kinetic_energy").last().unwrap(), *column(&s, "elastic_energy").last().unwrap()]
+}
+
+/// Halving dt three times from 0.001 (cfl 0.22): the differences of successive energies fall by
+/// 4 (order 2). Verlet with the whole scheme (its second half kick uses rates at a predicted
+/// velocity, its one evaluation takes pass 1 anew); the midpoint rule without the δ-term, which
+/// reads pass 1's ⟨∇ρ⟩ᴸ and L_i of the step's start at the midpoint, an O(dt) lag (with it the
+/// successive differences stay at 2–3·10⁻⁷, E = 0.177).
+#[test]
+fn both_rules_converge_at_second_order_in_dt() {
+    for (integ, delta) in [(TimeIntegration::Verlet, true), (TimeIntegration::Midpoint, false)] {
+        let e: Vec<[f64; 2]> = [0.001, 0.0005, 0.00025, 0.000125].iter().map(|&dt| taylor_green_at(integ, delta, dt)).collect();
+        for (k, what) in ["kinetic", "elastic"].iter().enumerate() {
+            let d: Vec<f64> = e.windows(2).map(|w| (w[0][k] - w[1][k]).abs()).collect();
+            let orders: Vec<f64> = d.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+            eprintln!("{integ:?} (δ-term {delta}) {what} energy: E(dt) − E(dt/2) = {d:?}, orders {orders:?}");
+            assert!(orders.iter().all(|&p| p > 1.8), "{integ:?} {what}: orders {orders:?}");
+        }
+    }
+}
+
+/// The dam break at a/Δx = 20 with Verlet, stopped at a frame time and resumed: the resumed run
+/// evaluates the rates anew where the uninterrupted one does too (every reordering), so the two
+/// give the same series, bit for bit.
+#[test]
+fn verlet_resumed_run_matches_uninterrupted_run() {
+    let mut full = shipped("dam_break");
+    full.numerics.dx = 0.0073;
+    full.numerics.integrator = TimeIntegration::Verlet;
+    full.output.t_end = 0.1;
+    let (_tmp, a, b, _) = whole_and_resumed(&full, 0.05);
+    let read = |d: &std::path::Path, f: &str| std::fs::read_to_string(d.join(f)).unwrap();
+    assert_eq!(read(&a, "series.csv"), read(&b, "series.csv"), "series.csv differs");
+    assert!(read(&a, "frames/frame_00002.vtu") == read(&b, "frames/frame_00002.vtu"), "the last frame differs");
+}
+
+/// The heated dam break past the cylinder with Verlet on 1 and 3 threads: the same series to the
+/// bit, and the heat balance closed to round-off (the trapezoid of the body's heat flow is what
+/// the two half kicks give the water).
+#[test]
+fn verlet_heat_balance_and_thread_count() {
+    let mut case = thermosph::run::load_case("dam_break_cylinder").unwrap();
+    case.numerics.dx = 0.04;
+    case.numerics.integrator = TimeIntegration::Verlet;
+    // the water reaches the hot cylinder at t ≈ 0.35 s
+    case.output.t_end = 0.6;
+    let run_on = |threads: usize| {
+        let dir = tempfile::tempdir().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let rep = pool.install(|| thermosph::run::run(&case, &opts(&dir))).unwrap();
+        (std::fs::read(dir.path().join("run/series.csv")).unwrap(), rep.summary.json())
+    };
+    let (s1, j1) = run_on(1);
+    let (s3, _) = run_on(3);
+    assert!(s1 == s3, "series.csv differs between 1 and 3 threads");
+    let m = &j1["metrics"];
+    let bal = m["heat_balance_error_relative"].as_f64().unwrap();
+    eprintln!("verlet heat balance {bal:.2e}, heat supplied {}", m["heat_supplied"]);
+    assert!(m["heat_supplied"].as_f64().unwrap() > 0.0);
+    assert!(bal.abs() < 1e-10, "heat balance {bal}");
+}
+
+/// Verlet with open boundaries is refused, naming the key.
+#[test]
+fn verlet_refuses_open_boundaries() {
+    let mut c: Case = common::stream_past_cylinder();
+    c.numerics.integrator = TimeIntegration::Verlet;
+    let e = c.validate().unwrap_err().to_string();
+    assert!(e.contains("numerics.integrator") && e.contains("open boundaries"), "{e}");
+    let text = thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.25", "cfl = 0.25\nintegrator = \"leapfrog\"");
+    let e = Case::parse(&text).unwrap_err().to_string();
+    assert!(e.contains("integrator"), "{e}");
+}
