@@ -635,11 +635,6 @@ impl Case {
         self.validate_output()?;
         self.validate_fluid()?;
         self.validate_open_boundaries()?;
-        if self.numerics.integrator == TimeIntegration::Verlet && !self.open_boundary.is_empty() {
-            // a crossing turns a buffer particle into fluid between the evaluation and the kick
-            // that uses it (module `integrator`)
-            return err("numerics.integrator", "\"verlet\" does not run with open boundaries ([[open_boundary]]); use \"midpoint\"");
-        }
         self.validate_bodies()?;
         self.validate_speeds_and_dt()
     }

@@ -7,7 +7,11 @@
 //!   the rates R^{n+1} are evaluated at x^{n+1} with the Euler prediction v^{n+½} + ½dt a^n
 //!   (error O(dt²), so the step stays second order), and v^{n+1} = v^{n+½} + ½dt a^{n+1}. R^{n+1}
 //!   serves as the next step's start (taken before the shift moves the particles by a small
-//!   fraction of Δx), so only a reordering, a removal or a resume evaluates again. Rates of the
+//!   fraction of Δx), so only a reordering, a removal or a resume evaluates again. Open
+//!   boundaries: buffer particles take no kicks (they move at their buffer's velocity, renewed
+//!   by each evaluation), the buffers are flushed at a step's start where the lists are due
+//!   for a rebuild, and a particle that has just crossed into the domain takes its first half
+//!   kick without rates (it had none as a buffer particle). Rates of the
 //!   positions alone would make it the symplectic leapfrog; the acoustic mode, though, couples
 //!   ρ and u directly, and on it the rule amplifies per step more than the midpoint rule
 //!   (1 + 2.4·10⁻³ against 1 + 1.0·10⁻³ at ω dt = 0.3): the same answers at `cfl` = 0.25,
@@ -73,11 +77,13 @@ impl Integrator {
     pub fn prepare(&mut self, s: &mut Scene, sc: &mut Scheme) -> Result<f64, String> {
         match s.case.numerics.integrator {
             TimeIntegration::Midpoint => sc.evaluate(s, Stage::Start)?,
-            TimeIntegration::Verlet if !self.rates_current => {
-                sc.evaluate(s, Stage::Whole)?;
-                self.rates_current = true;
+            TimeIntegration::Verlet => {
+                flush_buffers(s, sc)?;
+                if !self.rates_current {
+                    sc.evaluate(s, Stage::Whole)?;
+                    self.rates_current = true;
+                }
             }
-            TimeIntegration::Verlet => {}
         }
         let (u, a) = Self::maxima(s, sc);
         if !u.is_finite() || !a.is_finite() {
@@ -147,6 +153,12 @@ impl Integrator {
             v.resize(n, 0.0);
         }
         let (vxh, vyh, rhoh) = (&mut self.vx0, &mut self.vy0, &mut self.rho0);
+        // buffer particles (open boundaries) have no rates: they move at the velocity their
+        // buffer gave them, which the evaluation renews
+        let kind = &f.kind;
+        let fluid = crate::particles::Kind::Fluid as u8;
+        let none = crate::scheme::Rates::default();
+        let rate = |i: usize| if kind[i] == fluid { &rates[i] } else { &none };
         f.x.par_iter_mut()
             .zip(f.y.par_iter_mut())
             .zip(f.vx.par_iter_mut().zip(f.vy.par_iter_mut()))
@@ -154,7 +166,7 @@ impl Integrator {
             .zip(vxh.par_iter_mut().zip(vyh.par_iter_mut()).zip(rhoh.par_iter_mut()))
             .enumerate()
             .for_each(|(i, ((((x, y), (vx, vy)), (rho, p)), ((vxh, vyh), rhoh)))| {
-                let r = &rates[i];
+                let r = rate(i);
                 *vxh = *vx + h * r.ax;
                 *vyh = *vy + h * r.ay;
                 *rhoh = *rho + h * r.drho;
@@ -169,8 +181,8 @@ impl Integrator {
         if let Some(t) = &mut f.temperature {
             self.t0.resize(n, 0.0);
             t.par_iter_mut().zip(self.t0.par_iter_mut()).enumerate().for_each(|(i, (t, th))| {
-                *th = *t + h * rates[i].dtemp;
-                *t = *th + h * rates[i].dtemp;
+                *th = *t + h * rate(i).dtemp;
+                *t = *th + h * rate(i).dtemp;
             });
         }
         self.heat_start.clear();
@@ -185,16 +197,21 @@ impl Integrator {
         let f = &mut s.fluid;
         let rates = &sc.rates;
         let (vxh, vyh, rhoh) = (&self.vx0, &self.vy0, &self.rho0);
+        let kind = &f.kind;
+        let fluid = crate::particles::Kind::Fluid as u8;
+        // buffer particles keep the values the evaluation's buffer update gave them
         f.vx.par_iter_mut().zip(f.vy.par_iter_mut()).zip(f.rho.par_iter_mut().zip(f.p.par_iter_mut())).enumerate().for_each(|(i, ((vx, vy), (rho, p)))| {
-            let r = &rates[i];
-            *vx = vxh[i] + h * r.ax;
-            *vy = vyh[i] + h * r.ay;
-            *rho = rhoh[i] + h * r.drho;
-            *p = eos.pressure(*rho);
+            if kind[i] == fluid {
+                let r = &rates[i];
+                *vx = vxh[i] + h * r.ax;
+                *vy = vyh[i] + h * r.ay;
+                *rho = rhoh[i] + h * r.drho;
+                *p = eos.pressure(*rho);
+            }
         });
         if let Some(t) = &mut f.temperature {
             let th = &self.t0;
-            t.par_iter_mut().enumerate().for_each(|(i, t)| *t = th[i] + h * rates[i].dtemp);
+            t.par_iter_mut().enumerate().filter(|(i, _)| kind[*i] == fluid).for_each(|(i, t)| *t = th[i] + h * rates[i].dtemp);
         }
         Ok(())
     }
@@ -300,6 +317,26 @@ impl Integrator {
             }),
         }
     }
+}
+
+/// Verlet with open boundaries: at the start of a step whose lists would not last to its
+/// evaluation (a full step ahead), the buffers' refill and trim (`OpenBoundaries::flush`) and
+/// the lists rebuilt, as the midpoint rule does at its start evaluation. The rates of the kept
+/// particles follow them; the new (buffer) particles have none.
+fn flush_buffers(s: &mut Scene, sc: &mut Scheme) -> Result<(), String> {
+    if s.open.is_none() || !sc.lists.stale(s, 1.0) {
+        return Ok(());
+    }
+    let Some(ob) = &mut s.open else { return Ok(()) };
+    let n0 = s.fluid.len();
+    if ob.flush(&mut s.fluid)? {
+        sc.rates.resize(n0, crate::scheme::Rates::default());
+        crate::particles::keep_where(&mut sc.rates, ob.removed());
+        sc.rates.resize(s.fluid.len(), crate::scheme::Rates::default());
+    }
+    s.rebuild_fluid_grid()?;
+    sc.lists.build(s, false);
+    Ok(())
 }
 
 /// Impermeability guard (our choice): a fluid particle whose centre lies behind a wall or body

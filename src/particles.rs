@@ -85,27 +85,17 @@ impl Particles {
     /// Removes the particles for which `remove` is true, keeping the order of the others.
     pub fn remove_where(&mut self, remove: &[bool]) {
         assert_eq!(remove.len(), self.len());
-        fn keep<T: Copy>(v: &mut Vec<T>, remove: &[bool]) {
-            let mut k = 0;
-            for i in 0..v.len() {
-                if !remove[i] {
-                    v[k] = v[i];
-                    k += 1;
-                }
-            }
-            v.truncate(k);
-        }
-        keep(&mut self.x, remove);
-        keep(&mut self.y, remove);
-        keep(&mut self.vx, remove);
-        keep(&mut self.vy, remove);
-        keep(&mut self.rho, remove);
-        keep(&mut self.p, remove);
-        keep(&mut self.mass, remove);
-        keep(&mut self.kind, remove);
-        keep(&mut self.body, remove);
+        keep_where(&mut self.x, remove);
+        keep_where(&mut self.y, remove);
+        keep_where(&mut self.vx, remove);
+        keep_where(&mut self.vy, remove);
+        keep_where(&mut self.rho, remove);
+        keep_where(&mut self.p, remove);
+        keep_where(&mut self.mass, remove);
+        keep_where(&mut self.kind, remove);
+        keep_where(&mut self.body, remove);
         if let Some(t) = &mut self.temperature {
-            keep(t, remove);
+            keep_where(t, remove);
         }
     }
 
@@ -131,6 +121,19 @@ impl Particles {
     pub fn volume(&self, i: usize) -> f64 {
         self.mass[i] / self.rho[i]
     }
+}
+
+/// Drops the entries of `v` for which `remove` is true, keeping the order of the others (a
+/// per-particle array alongside `Particles::remove_where`).
+pub fn keep_where<T: Copy>(v: &mut Vec<T>, remove: &[bool]) {
+    let mut k = 0;
+    for i in 0..v.len() {
+        if !remove[i] {
+            v[k] = v[i];
+            k += 1;
+        }
+    }
+    v.truncate(k);
 }
 
 /// `v[k] ← v[order[k]]` through a scratch buffer of the same length.

@@ -1,6 +1,6 @@
 //! Time integration (`numerics.integrator`, module `integrator`): both rules converge at second
-//! order in dt; velocity Verlet resumes bit for bit, does not depend on the thread count, closes
-//! the heat balance to round-off and refuses open boundaries with a named error.
+//! order in dt; velocity Verlet resumes bit for bit (with open boundaries too), does not depend
+//! on the thread count and closes the heat balance to round-off.
 
 mod common;
 use common::{column, opts, shipped, whole_and_resumed};
@@ -83,13 +83,39 @@ fn verlet_heat_balance_and_thread_count() {
     assert!(bal.abs() < 1e-10, "heat balance {bal}");
 }
 
-/// Verlet with open boundaries is refused, naming the key.
+/// Verlet with open boundaries (the uniform stream past a cylinder: buffers filled and emptied,
+/// crossings, reordering): resumed bit for bit, and the particles through the inflow and the
+/// outflow those of the midpoint rule to within one particle (the counters' granularity). The
+/// drag of this start-up (t ≤ 0.6, 748 particles) is printed, not compared: its samples jump by
+/// 10% from one to the next under either rule.
 #[test]
-fn verlet_refuses_open_boundaries() {
-    let mut c: Case = common::stream_past_cylinder();
-    c.numerics.integrator = TimeIntegration::Verlet;
-    let e = c.validate().unwrap_err().to_string();
-    assert!(e.contains("numerics.integrator") && e.contains("open boundaries"), "{e}");
+fn verlet_with_open_boundaries() {
+    let mut full = common::stream_past_cylinder();
+    full.numerics.integrator = TimeIntegration::Verlet;
+    full.output.t_end = 0.6;
+    full.output.frame_every = 3;
+    let (_tmp, a, b, _) = whole_and_resumed(&full, 0.3);
+    let read = |d: &std::path::Path| std::fs::read_to_string(d.join("series.csv")).unwrap();
+    let series = read(&a);
+    assert_eq!(series, read(&b), "series.csv differs");
+    let mut mid = full.clone();
+    mid.numerics.integrator = TimeIntegration::Midpoint;
+    let dir = tempfile::tempdir().unwrap();
+    thermosph::run::run(&mid, &opts(&dir)).unwrap();
+    let reference = read(&dir.path().join("run"));
+    let last = |s: &str, name: &str| *column(s, name).last().unwrap();
+    let m = full.material.rho0 * full.numerics.dx * full.numerics.dx;
+    for name in ["mass_in", "mass_out"] {
+        let (v, r) = (last(&series, name), last(&reference, name));
+        assert!((v - r).abs() <= m * (1.0 + 1e-9), "{name}: verlet {v}, midpoint {r}");
+    }
+    assert!((last(&series, "n_fluid") - last(&reference, "n_fluid")).abs() <= 1.0);
+    eprintln!("cd at t = 0.6: verlet {:.4}, midpoint {:.4}", last(&series, "cd"), last(&reference, "cd"));
+}
+
+/// An unknown integrator is refused, naming the key.
+#[test]
+fn unknown_integrator_is_named() {
     let text = thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.25", "cfl = 0.25\nintegrator = \"leapfrog\"");
     let e = Case::parse(&text).unwrap_err().to_string();
     assert!(e.contains("integrator"), "{e}");

@@ -309,10 +309,11 @@ impl OpenBoundaries {
     /// is removed, and each inflow lattice row is refilled from its most upstream particle
     /// outward in steps of Δx while within the buffer depth (the conveyor: no gap, no overlap).
     /// The order of the kept particles is unchanged; new ones are appended (the run's periodic
-    /// sort by cell puts them in place).
-    pub fn flush(&mut self, f: &mut Particles) -> Result<(), String> {
+    /// sort by cell puts them in place). Returns whether the set changed (`removed` then holds
+    /// which of the previous particles went).
+    pub fn flush(&mut self, f: &mut Particles) -> Result<bool, String> {
         if !self.pending(f)? {
-            return Ok(());
+            return Ok(false);
         }
         if self.remove.iter().any(|&r| r) {
             f.remove_where(&self.remove);
@@ -320,7 +321,12 @@ impl OpenBoundaries {
         for q in &self.created {
             f.push(*q);
         }
-        Ok(())
+        Ok(true)
+    }
+
+    /// Which particles the last `pending` (or `flush`) marked for removal, over the set before it.
+    pub fn removed(&self) -> &[bool] {
+        &self.remove
     }
 
     /// Whether `flush` would change the set: marks the outflow particles past the far end and

@@ -13,9 +13,9 @@ pub struct Lists {
     x_built: Vec<f64>,
     y_built: Vec<f64>,
     valid: bool,
-    /// Last rebuilt at a midpoint (open boundaries: rebuild again at the next start, where the
+    /// Last rebuilt within a step (open boundaries: rebuild again at the next start, where the
     /// buffers are flushed).
-    rebuilt_at_midpoint: bool,
+    rebuilt_within_step: bool,
     /// How often the lists were rebuilt.
     pub builds: u64,
 }
@@ -29,21 +29,22 @@ impl Lists {
     /// Whether some fluid particle moved more than `SKIN·h` since the lists were built (then a
     /// pair may have come within the support unlisted; `(1 + SKIN)·2h` lists allow `SKIN·h` each).
     /// With open boundaries the particle set changes only at a rebuild at the start of a step
-    /// (`OpenBoundaries::flush`), so there the lists must last through the midpoint as well:
-    /// a particle's displacement plus its half-step travel ½ dt |u_i| must stay within SKIN·h,
-    /// with dt at most the acoustic limit cfl h/(c0 + |u_i|) (SPEC §1) or the case's fixed dt.
-    pub fn stale(&self, s: &Scene, start: bool) -> bool {
+    /// (`OpenBoundaries::flush`), so there (`ahead` > 0) the lists must last to the step's later
+    /// evaluation as well: a particle's displacement plus its travel `ahead`·dt |u_i| (½ to the
+    /// midpoint, 1 to Verlet's evaluation) must stay within SKIN·h, with dt at most the acoustic
+    /// limit cfl h/(c0 + |u_i|) (SPEC §1) or the case's fixed dt.
+    pub fn stale(&self, s: &Scene, ahead: f64) -> bool {
         let f = &s.fluid;
         if !self.valid || self.x_built.len() != f.len() {
             return true;
         }
         let open = s.open.is_some();
-        if open && start && self.rebuilt_at_midpoint {
+        let look_ahead = open && ahead > 0.0;
+        if look_ahead && self.rebuilt_within_step {
             return true;
         }
         let lim = SKIN * s.kernel.h;
         let lim2 = lim.powi(2);
-        let look_ahead = open && start;
         let (cfl_h, c0, fixed_dt) = (s.case.numerics.cfl * s.kernel.h, s.eos.c0, s.case.numerics.dt);
         let per = s.fluid_grid.period();
         (0..f.len()).into_par_iter().any(|i| {
@@ -57,7 +58,7 @@ impl Lists {
             }
             if look_ahead {
                 let u = f.vx[i].hypot(f.vy[i]);
-                let left = lim - 0.5 * fixed_dt.unwrap_or(cfl_h / (c0 + u)) * u;
+                let left = lim - ahead * fixed_dt.unwrap_or(cfl_h / (c0 + u)) * u;
                 left < 0.0 || dx * dx + dy * dy > left * left
             } else {
                 dx * dx + dy * dy > lim2
@@ -65,8 +66,9 @@ impl Lists {
         })
     }
 
-    /// Builds the three lists at the scene's positions (its grid rebuilt), with the skin.
-    pub fn build(&mut self, s: &Scene, start: bool) {
+    /// Builds the three lists at the scene's positions (its grid rebuilt), with the skin;
+    /// `within_step`: at an evaluation after a step's start (no flush there).
+    pub fn build(&mut self, s: &Scene, within_step: bool) {
         let r = s.kernel.support() * (1.0 + SKIN);
         let (f, w) = (&s.fluid, &s.walls.set);
         self.ff.build(&s.fluid_grid, &f.x, &f.y, &f.x, &f.y, r);
@@ -77,7 +79,7 @@ impl Lists {
         self.y_built.clear();
         self.y_built.extend_from_slice(&f.y);
         self.valid = true;
-        self.rebuilt_at_midpoint = !start;
+        self.rebuilt_within_step = within_step;
         self.builds += 1;
     }
 }

@@ -229,7 +229,8 @@ impl Scheme {
     /// set may change only there). What runs depends on the `Stage`.
     pub fn evaluate(&mut self, s: &mut Scene, stage: Stage) -> Result<(), String> {
         let start = stage != Stage::Midpoint;
-        let fresh = self.lists.stale(s, start);
+        // the lists of a midpoint step's start must last to its midpoint (open boundaries)
+        let fresh = self.lists.stale(s, if stage == Stage::Start { 0.5 } else { 0.0 });
         let mut clock = std::time::Instant::now();
         let mut lap = |k: usize, ps: &mut [f64; 5]| {
             let now = std::time::Instant::now();
@@ -245,7 +246,7 @@ impl Scheme {
         let n = s.fluid.len();
         if fresh {
             s.rebuild_fluid_grid()?;
-            self.lists.build(s, start);
+            self.lists.build(s, stage != Stage::Start);
         }
         if let Some(ob) = &mut s.open {
             // buffer values (prescribed and extrapolated) before anything reads them
