@@ -587,7 +587,9 @@ impl Case {
     }
 
     /// The time-step limits (SPEC §1) of the case at smoothing length h and speed of sound c0, for the largest speed
-    /// `u_max` and acceleration `a_max` (∞ where a term is absent).
+    /// `u_max` and acceleration `a_max` (∞ where a term is absent). With `verlet` the diffusive
+    /// limits are halved: on a decaying mode (z = λ dt < 0) the midpoint rule is stable for
+    /// z ≥ −2, Verlet for z ≥ −1 (module `integrator`).
     pub fn limits(&self, h: f64, c0: f64, u_max: f64, a_max: f64) -> DtLimits {
         let m = &self.material;
         let kappa = match (m.conductivity, m.cp) {
@@ -595,11 +597,15 @@ impl Case {
             _ => 0.0,
         };
         let inf = f64::INFINITY;
+        let diffusive = match self.numerics.integrator {
+            TimeIntegration::Midpoint => 0.125,
+            TimeIntegration::Verlet => 0.0625,
+        };
         DtLimits {
             acoustic: self.numerics.cfl * h / (c0 + u_max),
-            viscous: if self.physics.viscosity && m.nu > 0.0 { 0.125 * h * h / m.nu } else { inf },
+            viscous: if self.physics.viscosity && m.nu > 0.0 { diffusive * h * h / m.nu } else { inf },
             force: if a_max > 0.0 { 0.25 * (h / a_max).sqrt() } else { inf },
-            thermal: if kappa > 0.0 { 0.125 * h * h / kappa } else { inf },
+            thermal: if kappa > 0.0 { diffusive * h * h / kappa } else { inf },
         }
     }
 
@@ -612,13 +618,17 @@ impl Case {
 
     /// The time-step limits (SPEC §1, `limits`) the case alone decides, with their
     /// names: acoustic cfl h/(c0 + U) with U the largest declared speed, viscous 0.125 h²/ν,
-    /// thermal 0.125 h²/κ, force 0.25 √(h/|g|) (the flow's acceleration is at least gravity's);
-    /// absent terms are left out.
+    /// thermal 0.125 h²/κ (0.0625 with `verlet`), force 0.25 √(h/|g|) (the flow's acceleration
+    /// is at least gravity's); absent terms are left out.
     pub fn dt_limits(&self) -> Vec<(&'static str, f64)> {
         let u = self.declared_speeds().iter().map(|s| s.1).fold(0.0, f64::max);
         let g = self.material.gravity[0].hypot(self.material.gravity[1]);
         let l = self.limits(self.h(), self.c0(), u, g);
-        let named = [("acoustic cfl h/(c0 + U)", l.acoustic), ("viscous 0.125 h²/ν", l.viscous), ("thermal 0.125 h²/κ", l.thermal), ("force 0.25 √(h/|g|)", l.force)];
+        let (viscous, thermal) = match self.numerics.integrator {
+            TimeIntegration::Midpoint => ("viscous 0.125 h²/ν", "thermal 0.125 h²/κ"),
+            TimeIntegration::Verlet => ("viscous 0.0625 h²/ν (verlet)", "thermal 0.0625 h²/κ (verlet)"),
+        };
+        let named = [("acoustic cfl h/(c0 + U)", l.acoustic), (viscous, l.viscous), (thermal, l.thermal), ("force 0.25 √(h/|g|)", l.force)];
         named.into_iter().filter(|n| n.1 != f64::INFINITY).collect()
     }
 

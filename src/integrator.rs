@@ -15,7 +15,10 @@
 //!   positions alone would make it the symplectic leapfrog; the acoustic mode, though, couples
 //!   ρ and u directly, and on it the rule amplifies per step more than the midpoint rule
 //!   (1 + 2.4·10⁻³ against 1 + 1.0·10⁻³ at ω dt = 0.3): the same answers at `cfl` = 0.25,
-//!   unstable at 0.75 (docs/method.md, "Time integration").
+//!   unstable at 0.75 (docs/method.md, "Time integration"). On a decaying mode (conduction,
+//!   viscosity: z = λ dt real, negative) one step multiplies it by the larger root of
+//!   μ² − (1 + 3z/2)μ + z/2 = 0, of modulus ≤ 1 for −1 ≤ z ≤ 0 (the midpoint rule: −2 ≤ z ≤ 0),
+//!   so its viscous and thermal limits are half the midpoint rule's (`Case::limits`).
 //!
 //! The midpoint rule reads pass 1 (L_i, ⟨∇ρ⟩ᴸ) of the step's start at the midpoint, an O(dt)
 //! lag in the δ-term; Verlet takes pass 1 at its one evaluation.
@@ -24,7 +27,7 @@
 //! (the midpoint, or R^{n+1}).
 //!
 //! Time-step limits (SPEC §1): acoustic `cfl h/(c0 + U_max)`, viscous `0.125 h²/ν`,
-//! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ`.
+//! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ` (the diffusive two halved with Verlet).
 
 use crate::case::{DtLimits, ShiftedTemperature, TimeIntegration};
 use crate::scene::{nearest_wall, Scene};

@@ -78,6 +78,25 @@ fn heat_slab_converges_at_second_order_long() {
     slab_convergence(&[0.025, 0.0125, 0.00625]);
 }
 
+/// Verlet (`numerics.integrator = "verlet"`) at its thermal limit, half the midpoint rule's
+/// (module `integrator`: its decaying modes are stable for λ dt ≥ −1, the midpoint rule's for
+/// ≥ −2): the slab at L/Δx = 80 bounded, conserving and within 1% of the series solution. At
+/// the midpoint rule's limit it diverged (the bounds left by 6·10³¹ by t = 5).
+#[test]
+fn heat_slab_with_verlet() {
+    let mut c = shipped("heat_slab");
+    let kappa = c.material.conductivity.unwrap() / (c.material.rho0 * c.material.cp.unwrap());
+    let l = c.domain.width;
+    c.numerics.integrator = thermosph::case::TimeIntegration::Verlet;
+    c.numerics.dx = 0.0125;
+    c.domain.height = 0.8;
+    c.fluid[0].max[1] = 0.8;
+    let (e, summary) = slab_errors(&c, &[1.0, 5.0], &|x, t| slab_exact(x, t, l, kappa));
+    check_conservation(&summary, "heat_slab with verlet, L/Δx = 80");
+    eprintln!("heat_slab with verlet, L/Δx = 80: relative L2 error {e:?}");
+    assert!(e.iter().all(|&x| x < 0.01), "{e:?}");
+}
+
 fn slab_convergence(dxs: &[f64]) {
     let base = shipped("heat_slab");
     let kappa = base.material.conductivity.unwrap() / (base.material.rho0 * base.material.cp.unwrap());
