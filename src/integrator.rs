@@ -41,8 +41,6 @@ pub fn dt_limits(s: &Scene, u_max: f64, a_max: f64) -> DtLimits {
 /// Saved state at the start of a step (midpoint), or at its half kick (Verlet).
 #[derive(Default)]
 pub struct Integrator {
-    /// Verlet: `Scheme::rates` and `body_loads` hold R^n of the current state.
-    rates_current: bool,
     /// Verlet: the body heat flows of R^n, for the trapezoid of the heat through each body.
     heat_start: Vec<f64>,
     x0: Vec<f64>,
@@ -70,21 +68,21 @@ impl Integrator {
         (u2.sqrt(), a2.sqrt())
     }
 
-    /// After the particles were reordered, inserted or removed: the next step evaluates anew.
-    pub fn invalidate(&mut self) {
-        self.rates_current = false;
-    }
-
     /// Evaluates the rates at the current state (Verlet: unless the last step's evaluation
-    /// holds them) and returns the stable dt (limits recorded).
+    /// holds them, which it does while the particles keep the set and order of its lists,
+    /// `Lists::valid`) and returns the stable dt (limits recorded).
     pub fn prepare(&mut self, s: &mut Scene, sc: &mut Scheme) -> Result<f64, String> {
         match s.case.numerics.integrator {
             TimeIntegration::Midpoint => sc.evaluate(s, Stage::Start)?,
             TimeIntegration::Verlet => {
-                flush_buffers(s, sc)?;
-                if !self.rates_current {
+                let current = sc.lists.valid();
+                if s.open.is_some() {
+                    // the buffers are flushed where the lists would not last to the step's
+                    // evaluation, a full step ahead, as the midpoint rule does at its start
+                    sc.refresh_lists(s, 1.0, true)?;
+                }
+                if !current {
                     sc.evaluate(s, Stage::Whole)?;
-                    self.rates_current = true;
                 }
             }
         }
@@ -192,7 +190,6 @@ impl Integrator {
         self.heat_start.extend(sc.body_loads.iter().map(|l| l.heat));
         s.t += dt;
         sc.evaluate(s, Stage::Whole)?;
-        self.rates_current = true;
         // heat through each body over the step: the trapezoid of the flows the kicks apply
         for ((acc, l), q0) in sc.heat_integral.iter_mut().zip(&sc.body_loads).zip(&self.heat_start) {
             *acc += h * (q0 + l.heat);
@@ -232,14 +229,12 @@ impl Integrator {
         if let Some(os) = &mut s.open_sides {
             if os.remove_escaped(&mut s.fluid, &s.eos) {
                 sc.lists.invalidate();
-                self.invalidate();
             }
         }
         if let Some(ob) = &mut s.open {
             // crossings change kinds only; a removal renumbers the set
             if ob.exchange(&mut s.fluid) {
                 sc.lists.invalidate();
-                self.invalidate();
             }
         }
         s.step += 1;
@@ -320,26 +315,6 @@ impl Integrator {
             }),
         }
     }
-}
-
-/// Verlet with open boundaries: at the start of a step whose lists would not last to its
-/// evaluation (a full step ahead), the buffers' refill and trim (`OpenBoundaries::flush`) and
-/// the lists rebuilt, as the midpoint rule does at its start evaluation. The rates of the kept
-/// particles follow them; the new (buffer) particles have none.
-fn flush_buffers(s: &mut Scene, sc: &mut Scheme) -> Result<(), String> {
-    if s.open.is_none() || !sc.lists.stale(s, 1.0) {
-        return Ok(());
-    }
-    let Some(ob) = &mut s.open else { return Ok(()) };
-    let n0 = s.fluid.len();
-    if ob.flush(&mut s.fluid)? {
-        sc.rates.resize(n0, crate::scheme::Rates::default());
-        crate::particles::keep_where(&mut sc.rates, ob.removed());
-        sc.rates.resize(s.fluid.len(), crate::scheme::Rates::default());
-    }
-    s.rebuild_fluid_grid()?;
-    sc.lists.build(s, false);
-    Ok(())
 }
 
 /// Impermeability guard (our choice): a fluid particle whose centre lies behind a wall or body

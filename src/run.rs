@@ -361,10 +361,7 @@ impl<'a> Run<'a> {
     fn at_output_time(&mut self, frame: bool) -> Result<Option<String>, String> {
         if let Some(ob) = &mut self.scene.open {
             match ob.pending(&self.scene.fluid) {
-                Ok(true) => {
-                    self.scheme.lists.invalidate();
-                    self.integ.invalidate();
-                }
+                Ok(true) => self.scheme.lists.invalidate(),
                 Ok(false) => {}
                 Err(e) => return Ok(Some(e)),
             }
@@ -374,7 +371,6 @@ impl<'a> Run<'a> {
                 return Ok(Some(e));
             }
             self.scheme.lists.invalidate();
-            self.integ.invalidate();
             self.checkpoint()?;
         }
         Ok(None)
@@ -496,7 +492,6 @@ impl<'a> Run<'a> {
         if self.scene.step.is_multiple_of(50) {
             self.scene.sort_fluid()?;
             self.scheme.lists.invalidate();
-            self.integ.invalidate();
         }
         let (t, t_end, step) = (self.scene.t, self.case.output.t_end, self.scene.step);
         let rate = (step - self.step0) as f64 / self.clock.elapsed().as_secs_f64();

@@ -26,6 +26,13 @@ impl Lists {
         self.valid = false;
     }
 
+    /// Whether the particles are the set, in the order, of the last build: invalidated exactly
+    /// where they are reordered, inserted or removed, so also whether per-particle results of
+    /// the last evaluation (the rates) still belong to them.
+    pub fn valid(&self) -> bool {
+        self.valid
+    }
+
     /// Whether some fluid particle moved more than `SKIN·h` since the lists were built (then a
     /// pair may have come within the support unlisted; `(1 + SKIN)·2h` lists allow `SKIN·h` each).
     /// With open boundaries the particle set changes only at a rebuild at the start of a step

@@ -229,25 +229,15 @@ impl Scheme {
     /// set may change only there). What runs depends on the `Stage`.
     pub fn evaluate(&mut self, s: &mut Scene, stage: Stage) -> Result<(), String> {
         let start = stage != Stage::Midpoint;
-        // the lists of a midpoint step's start must last to its midpoint (open boundaries)
-        let fresh = self.lists.stale(s, if stage == Stage::Start { 0.5 } else { 0.0 });
         let mut clock = std::time::Instant::now();
         let mut lap = |k: usize, ps: &mut [f64; 5]| {
             let now = std::time::Instant::now();
             ps[k] += (now - clock).as_secs_f64();
             clock = now;
         };
-        if fresh && stage == Stage::Start {
-            if let Some(ob) = &mut s.open {
-                // removal and creation in the buffers, deferred to this rebuild
-                ob.flush(&mut s.fluid)?;
-            }
-        }
+        // the lists of a midpoint step's start must last to its midpoint (open boundaries)
+        self.refresh_lists(s, if stage == Stage::Start { 0.5 } else { 0.0 }, stage == Stage::Start)?;
         let n = s.fluid.len();
-        if fresh {
-            s.rebuild_fluid_grid()?;
-            self.lists.build(s, stage != Stage::Start);
-        }
         if let Some(ob) = &mut s.open {
             // buffer values (prescribed and extrapolated) before anything reads them
             ob.update(&mut s.fluid, &s.fluid_grid, &s.kernel, &s.eos, s.t);
@@ -282,6 +272,28 @@ impl Scheme {
             }
         }
         lap(4, &mut self.phase_seconds);
+        Ok(())
+    }
+
+    /// The grid and the lists rebuilt if stale (`Lists::stale` with `ahead`). With `flush` (a
+    /// step's start) the open-boundary buffers are flushed first, the removal and creation
+    /// deferred to a rebuild (the particle set changes only there); the rates of the kept
+    /// particles follow them and the new (buffer) particles have none, so that rates still
+    /// current stay so (Verlet).
+    pub fn refresh_lists(&mut self, s: &mut Scene, ahead: f64, flush: bool) -> Result<(), String> {
+        if !self.lists.stale(s, ahead) {
+            return Ok(());
+        }
+        if let (true, Some(ob)) = (flush, &mut s.open) {
+            let n0 = s.fluid.len();
+            if ob.flush(&mut s.fluid)? {
+                self.rates.resize(n0, Rates::default());
+                crate::particles::keep_where(&mut self.rates, ob.removed());
+                self.rates.resize(s.fluid.len(), Rates::default());
+            }
+        }
+        s.rebuild_fluid_grid()?;
+        self.lists.build(s, !flush);
         Ok(())
     }
 
