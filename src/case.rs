@@ -269,8 +269,10 @@ pub struct Numerics {
     /// α of the artificial viscosity in the free-surface region (eqs. 10–11).
     #[serde(default = "default_alpha")]
     pub alpha: f64,
-    /// The CFL factor of the shifting magnitude of eq. 12; 1.5 as in δ⁺-SPH (Sun et al. 2017),
-    /// independent of the time-step `cfl`.
+    /// The CFL factor of the shifting magnitude of eq. 12 at the reference Courant number 0.25;
+    /// 1.5 as in δ⁺-SPH (Sun et al. 2017). The factor a step uses is in proportion to the
+    /// step's Courant number (`Case::shift_cfl`), so the shift per unit of time does not
+    /// depend on `cfl`.
     #[serde(default = "default_shifting_cfl")]
     pub shifting_cfl: f64,
     /// Time of the volume relaxation, in units of h/c0.
@@ -362,6 +364,10 @@ fn default_volume_relaxation_time() -> f64 {
 fn default_volume_tolerance() -> f64 {
     VOLUME_TOLERANCE
 }
+
+/// The Courant number at which `numerics.shifting_cfl` is the shift's CFL factor (the default
+/// `cfl`, at which its 1.5 was validated).
+pub const SHIFT_REFERENCE_CFL: f64 = 0.25;
 
 fn default_shifting_cfl() -> f64 {
     1.5
@@ -535,6 +541,22 @@ impl Case {
     /// Speed of sound from `c0` or `c0_factor · u_ref` (eq. 4).
     pub fn c0(&self) -> f64 {
         self.numerics.c0.unwrap_or_else(|| self.numerics.c0_factor * self.numerics.u_ref.unwrap_or(0.0))
+    }
+
+    /// The acoustic Courant number of a step: `cfl`, or for a fixed `dt` the dt (c0 + U)/h it
+    /// amounts to, U the largest declared speed (as in `dt_limits`).
+    pub fn courant(&self) -> f64 {
+        match self.numerics.dt {
+            None => self.numerics.cfl,
+            Some(dt) => dt * (self.c0() + self.declared_speeds().iter().map(|s| s.1).fold(0.0, f64::max)) / self.h(),
+        }
+    }
+
+    /// The CFL factor of the shift a step makes (eq. 12): `shifting_cfl` at the Courant number
+    /// `SHIFT_REFERENCE_CFL`, in proportion to the step's (`courant`): the same shift per unit
+    /// of time at any step, as the δ⁺-SPH form CFL·Ma·4h² with the step's own CFL.
+    pub fn shift_cfl(&self) -> f64 {
+        self.numerics.shifting_cfl * (self.courant() / SHIFT_REFERENCE_CFL)
     }
 
     /// Buffer depth on `side` (0 where there is none): the extent of the buffer outside the domain.

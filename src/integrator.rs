@@ -272,7 +272,7 @@ impl Integrator {
     /// (`shifting::along_isotherms`). ∇T is from the midpoint evaluation, as the shift.
     fn shift(&self, s: &mut Scene, sc: &Scheme) {
         let h = s.kernel.h;
-        let scale = shifting::coefficient(s.case.numerics.shifting_cfl, self.u_max / s.eos.c0, h, sc.shift_limit);
+        let scale = shifting::coefficient(sc.shift_cfl, self.u_max / s.eos.c0, h, sc.shift_limit);
         let (rates, geo, fsr) = (&sc.rates, &sc.geo, &sc.fs_region);
         let fs_on = sc.terms.free_surface;
         let guard = shifting::WALL_GUARD * s.dx;

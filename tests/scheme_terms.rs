@@ -146,7 +146,7 @@ fn shifts(s: &mut Scene, u: f64) -> Vec<[f64; 2]> {
     sc.evaluate(s, thermosph::scheme::Stage::Start).unwrap();
     sc.evaluate(s, thermosph::scheme::Stage::Midpoint).unwrap();
     let h = s.kernel.h;
-    let scale = shifting::coefficient(s.case.numerics.shifting_cfl, u / s.eos.c0, h, sc.shift_limit);
+    let scale = shifting::coefficient(sc.shift_cfl, u / s.eos.c0, h, sc.shift_limit);
     (0..s.fluid.len())
         .map(|i| shifting::displacement(sc.rates[i].shift, scale, sc.fs_region.get(i).copied().unwrap_or(false), sc.geo[i].gamma < shifting::ISOLATED_KERNEL_SUM, sc.geo[i].normal))
         .collect()
@@ -255,7 +255,7 @@ fn lattice_mode_after_one_step(h_over_dx: f64, mach: f64) -> (f64, f64, Scene) {
 fn shifting_limit_keeps_the_stiffest_lattice_mode_from_overshooting() {
     let (g, limit, s) = lattice_mode_after_one_step(1.3, 0.14);
     let (h, dx) = (s.kernel.h, s.dx);
-    let raw = s.case.numerics.shifting_cfl * 0.14 * 4.0 * h * h;
+    let raw = s.case.shift_cfl() * 0.14 * 4.0 * h * h;
     assert!(raw > limit, "the case must exercise the limit: {raw:e} ≤ {limit:e}");
     // measured stiffness of the mode under the limited coefficient
     let lam = (1.0 - g) / limit;
@@ -267,7 +267,7 @@ fn shifting_limit_keeps_the_stiffest_lattice_mode_from_overshooting() {
     // at h = 2Δx, Ma = 0.1 the coefficient is the unlimited one and the mode decays
     let (g2, limit2, s2) = lattice_mode_after_one_step(2.0, 0.1);
     let h2 = s2.kernel.h;
-    let raw2 = s2.case.numerics.shifting_cfl * 0.1 * 4.0 * h2 * h2;
+    let raw2 = s2.case.shift_cfl() * 0.1 * 4.0 * h2 * h2;
     assert!(raw2 < limit2, "h = 2Δx, Ma = 0.1 must stay below the limit: {raw2:e} ≥ {limit2:e}");
     assert!(g2 > 0.0 && g2 < 1.0, "h = 2Δx: factor {g2}");
 }

@@ -6,8 +6,8 @@ mod common;
 use common::{column, opts, shipped, whole_and_resumed};
 use thermosph::case::{Case, TimeIntegration};
 
-/// The Taylor–Green vortex at L/Δx = 20 with a fixed dt to t = 0.2, shifting off (its strength
-/// per unit of time depends on dt, module `shifting`): kinetic and elastic energy at the end.
+/// The Taylor–Green vortex at L/Δx = 20 with a fixed dt to t = 0.2, shifting off (a shift is a
+/// forward-Euler step of a diffusion, first order in dt): kinetic and elastic energy at the end.
 fn taylor_green_at(integrator: TimeIntegration, delta_sph: bool, dt: f64) -> [f64; 2] {
     let mut c = shipped("taylor_green");
     c.numerics.dx = 0.05;
@@ -119,4 +119,50 @@ fn unknown_integrator_is_named() {
     let text = thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.25", "cfl = 0.25\nintegrator = \"leapfrog\"");
     let e = Case::parse(&text).unwrap_err().to_string();
     assert!(e.contains("integrator"), "{e}");
+}
+
+/// The dam break at a/Δx = 20 to t = 0.15 s (just before the far wall), front position.
+fn dam_break_front(cfl: f64, shifting_cfl: f64) -> f64 {
+    let mut c = shipped("dam_break");
+    c.numerics.dx = 0.0073;
+    c.numerics.cfl = cfl;
+    c.numerics.shifting_cfl = shifting_cfl;
+    c.output.t_end = 0.15;
+    c.output.interval = 0.15;
+    c.output.frame_every = 0;
+    let dir = tempfile::tempdir().unwrap();
+    thermosph::run::run(&c, &opts(&dir)).unwrap();
+    *column(&std::fs::read_to_string(dir.path().join("run/series.csv")).unwrap(), "front_x").last().unwrap()
+}
+
+/// The shift per unit of time does not depend on the step (`Case::shift_cfl`): at cfl = 0.5
+/// the dam-break front is where it is at 0.25. The same run with `shifting_cfl` halved, which
+/// is the per-step shift of cfl = 0.25 (half the shift per unit of time), puts it elsewhere:
+/// the shift decides the front at this resolution, so the comparison tests the scaling.
+#[test]
+fn shift_per_unit_time_does_not_depend_on_the_step() {
+    let reference = dam_break_front(0.25, 1.5);
+    let doubled = dam_break_front(0.5, 1.5);
+    let per_step = dam_break_front(0.5, 0.75);
+    let rel = |x: f64| x / reference - 1.0;
+    eprintln!(
+        "front at t = 0.15 s: cfl 0.25 {reference:.4}, cfl 0.5 {doubled:.4} ({:+.2}%), cfl 0.5 with the per-step shift of 0.25 {per_step:.4} ({:+.2}%)",
+        100.0 * rel(doubled),
+        100.0 * rel(per_step)
+    );
+    assert!(rel(doubled).abs() < 2e-3, "cfl 0.5: front {doubled} against {reference}");
+    assert!(rel(per_step).abs() > 5e-3, "half the shift per unit time must move the front: {per_step} against {reference}");
+}
+
+/// A fixed `dt` shifts as the Courant number it amounts to: the acoustic limit of cfl = 0.5
+/// given as `dt` under cfl = 0.25 gives the factor of cfl = 0.5, twice the reference's.
+#[test]
+fn fixed_step_shifts_as_its_courant_number() {
+    let mut c = shipped("dam_break");
+    c.numerics.cfl = 0.5;
+    let (name, dt) = c.dt_limits()[0];
+    assert!(name.starts_with("acoustic"), "{name}");
+    c.numerics.cfl = 0.25;
+    c.numerics.dt = Some(dt);
+    assert!((c.shift_cfl() / (2.0 * c.numerics.shifting_cfl) - 1.0).abs() < 1e-12, "factor {}", c.shift_cfl());
 }

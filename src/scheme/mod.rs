@@ -131,6 +131,8 @@ pub struct Scheme {
     load_ghost: Vec<bool>,
     /// The terms' constants.
     coef: Coefficients,
+    /// The shift's CFL factor per step (`Case::shift_cfl`).
+    pub shift_cfl: f64,
     /// Upper bound of the shift coefficient (`shifting::coefficient_limit`).
     pub shift_limit: f64,
     /// What a shift does with the temperature (`numerics.shifting_temperature`); `None` when
@@ -208,6 +210,7 @@ impl Scheme {
                 volume_tolerance: c.numerics.volume_tolerance,
                 inv_tau_volume: scene.eos.c0 / (c.numerics.volume_relaxation_time * scene.kernel.h),
             },
+            shift_cfl: c.shift_cfl(),
             shift_limit: if p.shifting { shifting::coefficient_limit(&scene.kernel, scene.dx) } else { f64::INFINITY },
             shift_temperature: (p.shifting && p.heat && c.numerics.shifting_temperature != crate::case::ShiftedTemperature::Carried).then_some(c.numerics.shifting_temperature),
             isotherm_gradient: {

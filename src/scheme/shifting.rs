@@ -1,7 +1,9 @@
 //! Particle shifting, eq. 12 (Sun et al. 2018):
 //! `δr_i = −CFL (U_max/c0) 4h² Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij m_j/(ρ_i + ρ_j)`, R = 0.2, n = 4,
-//! with CFL = `numerics.shifting_cfl` (1.5, the δ⁺-SPH value; the time-step Courant number of
-//! 0.25 gives a shift too weak to stop the tensile clumping of the Taylor–Green vortex at p0 = 0).
+//! with CFL = `Case::shift_cfl`: `numerics.shifting_cfl` (1.5, the δ⁺-SPH value) at the time-step
+//! Courant number 0.25 and in proportion to it, the same shift per unit of time at any step (the
+//! Courant number itself, 0.25, gives a shift too weak to stop the tensile clumping of the
+//! Taylor–Green vortex at p0 = 0).
 //! Near the free surface (region F_s) the normal component is removed; isolated particles
 //! (kernel sum below `ISOLATED_KERNEL_SUM`) are not shifted (Sun et al. 2017).
 //! Wall guard (our choice): within `WALL_GUARD` spacings of a wall or body surface the part of
