@@ -3,7 +3,7 @@
 //! on the thread count and closes the heat balance to round-off.
 
 mod common;
-use common::{column, opts, shipped, whole_and_resumed};
+use common::{column, opts, series_to, shipped, whole_and_resumed};
 use thermosph::case::{Case, TimeIntegration};
 
 /// The Taylor–Green vortex at L/Δx = 20 with a fixed dt to t = 0.2, shifting off (a shift is a
@@ -15,12 +15,7 @@ fn taylor_green_at(integrator: TimeIntegration, delta_sph: bool, dt: f64) -> [f6
     c.numerics.integrator = integrator;
     c.physics.shifting = false;
     c.physics.delta_sph = delta_sph;
-    c.output.t_end = 0.2;
-    c.output.interval = 0.2;
-    c.output.frame_every = 0;
-    let dir = tempfile::tempdir().unwrap();
-    thermosph::run::run(&c, &opts(&dir)).unwrap();
-    let s = std::fs::read_to_string(dir.path().join("run/series.csv")).unwrap();
+    let s = series_to(c, 0.2);
     [*column(&s, "kinetic_energy").last().unwrap(), *column(&s, "elastic_energy").last().unwrap()]
 }
 
@@ -127,12 +122,7 @@ fn dam_break_front(cfl: f64, shifting_cfl: f64) -> f64 {
     c.numerics.dx = 0.0073;
     c.numerics.cfl = cfl;
     c.numerics.shifting_cfl = shifting_cfl;
-    c.output.t_end = 0.15;
-    c.output.interval = 0.15;
-    c.output.frame_every = 0;
-    let dir = tempfile::tempdir().unwrap();
-    thermosph::run::run(&c, &opts(&dir)).unwrap();
-    *column(&std::fs::read_to_string(dir.path().join("run/series.csv")).unwrap(), "front_x").last().unwrap()
+    *column(&series_to(c, 0.15), "front_x").last().unwrap()
 }
 
 /// The shift per unit of time does not depend on the step (`Case::shift_cfl`): at cfl = 0.5

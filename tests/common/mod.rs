@@ -48,6 +48,16 @@ pub fn column(series: &str, name: &str) -> Vec<f64> {
     lines.map(|l| l.split(',').nth(k).unwrap().parse().unwrap()).collect()
 }
 
+/// Runs `c` to `t_end` with one output interval and no frames; the series.csv text.
+pub fn series_to(mut c: Case, t_end: f64) -> String {
+    c.output.t_end = t_end;
+    c.output.interval = t_end;
+    c.output.frame_every = 0;
+    let dir = tempfile::tempdir().unwrap();
+    thermosph::run::run(&c, &opts(&dir)).unwrap();
+    std::fs::read_to_string(dir.path().join("run/series.csv")).unwrap()
+}
+
 /// Runs `full` uninterrupted into `a`, and into `b` up to `t_stop` (a frame time) then resumed
 /// to its end; returns the directories' parent, a, b and the resumed run's report.
 pub fn whole_and_resumed(full: &Case, t_stop: f64) -> (tempfile::TempDir, std::path::PathBuf, std::path::PathBuf, thermosph::run::RunReport) {
