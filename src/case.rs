@@ -548,8 +548,13 @@ impl Case {
     pub fn courant(&self) -> f64 {
         match self.numerics.dt {
             None => self.numerics.cfl,
-            Some(dt) => dt * (self.c0() + self.declared_speeds().iter().map(|s| s.1).fold(0.0, f64::max)) / self.h(),
+            Some(dt) => dt * (self.c0() + self.largest_declared_speed()) / self.h(),
         }
+    }
+
+    /// The largest of `declared_speeds` (0 if none).
+    pub fn largest_declared_speed(&self) -> f64 {
+        self.declared_speeds().iter().map(|s| s.1).fold(0.0, f64::max)
     }
 
     /// The CFL factor of the shift a step makes (eq. 12): `shifting_cfl` at the Courant number
@@ -643,7 +648,7 @@ impl Case {
     /// thermal 0.125 h²/κ (0.0625 with `verlet`), force 0.25 √(h/|g|) (the flow's acceleration
     /// is at least gravity's); absent terms are left out.
     pub fn dt_limits(&self) -> Vec<(&'static str, f64)> {
-        let u = self.declared_speeds().iter().map(|s| s.1).fold(0.0, f64::max);
+        let u = self.largest_declared_speed();
         let g = self.material.gravity[0].hypot(self.material.gravity[1]);
         let l = self.limits(self.h(), self.c0(), u, g);
         let (viscous, thermal) = match self.numerics.integrator {
