@@ -50,7 +50,16 @@ def run(cmd, cwd, logname, append=False):
         sys.exit(1)
 
 
-def set_control(case_dir, end_time, write_interval):
+def significant_digits(name):
+    """Significant digits of a time directory's name ("1.2992751458685": 14)."""
+    mantissa = name.lower().split("e")[0].lstrip("+-").replace(".", "")
+    return len(mantissa.lstrip("0")) or 1
+
+
+def set_control(case_dir, end_time, write_interval, restart_dir=None):
+    """endTime and writeInterval of the next interFoam call. interFoam lengthens the names of
+    its time directories when a write interval needs more digits, but reads a restart with the
+    controlDict's timePrecision: it is raised to the restart directory's digits."""
     p = os.path.join(case_dir, "system/controlDict")
     lines = open(p).read().split("\n")
     for i, l in enumerate(lines):
@@ -58,6 +67,9 @@ def set_control(case_dir, end_time, write_interval):
             lines[i] = "endTime         %.10g;" % end_time
         elif l.startswith("writeInterval "):
             lines[i] = "writeInterval   %.12g;" % write_interval
+        elif l.startswith("timePrecision ") and restart_dir is not None:
+            now = int(l.split()[1].rstrip(";"))
+            lines[i] = "timePrecision   %d;" % max(now, significant_digits(restart_dir))
     open(p, "w").write("\n".join(lines))
 
 
@@ -174,7 +186,7 @@ def main(argv=None):
                 if restored:
                     log("restart at %s: %s from the end-of-step copies" % (td[-1][1], " ".join(restored)))
             n = max(1, int(round((stop - latest) / dbc.WRITE_DT[dbc.kind(scene)])))
-            set_control(wd, stop, (stop - latest) / n)
+            set_control(wd, stop, (stop - latest) / n, td[-1][1] if td else None)
             log("interFoam %.6f -> %.6f (t* %.3f), %d writes" % (latest, stop, dbc.tstar_of_t(stop, scene), n))
             run(["interFoam"], wd, "log.interFoam", append=True)
         open(os.path.join(wd, "run_complete"), "w").write("%.10g\n" % t_end)
