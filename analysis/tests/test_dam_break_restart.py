@@ -45,3 +45,38 @@ def test_restart_reads_the_directory_interfoam_wrote(tmp_path):
     # never lowered: a later restart from a shorter name keeps 14
     rdb.set_control(d, 1.6, 0.02, "1.5")
     assert int(_control(d)["timePrecision"]) == 14
+
+
+def _dat(path, rows):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("# Time\tvalue\n")
+        for t, v in rows:
+            f.write("%.10g\t%.6e\n" % (t, v))
+
+
+def test_function_object_rows_of_a_second_restart_from_the_same_time(tmp_path):
+    """interFoam killed early in a segment and resumed from the same time directory writes
+    <name>_<start>.dat beside <name>.dat: the resumed run's rows replace the killed run's."""
+    import dam_break_post as post
+    fo = tmp_path / "postProcessing" / "heatWaterIntegrals"
+    _dat(str(fo / "0" / "volFieldValue.dat"), [(0.1, 1.0), (0.2, 2.0), (0.6, 6.0)])
+    # the killed run: two steps past 0.6, then a kill
+    _dat(str(fo / "0.6" / "volFieldValue.dat"), [(0.61, 6.1), (0.62, 99.0)])
+    # the resumed run from 0.6 again
+    _dat(str(fo / "0.6" / "volFieldValue_0.6.dat"), [(0.61, 6.1), (0.62, 6.2), (1.0, 10.0)])
+    _dat(str(fo / "1" / "volFieldValue.dat"), [(1.1, 11.0)])
+    rows = post.read_fo_dat(str(tmp_path), "heatWaterIntegrals")
+    assert [r[0] for r in rows] == [0.1, 0.2, 0.6, 0.61, 0.62, 1.0, 1.1]
+    assert [r[1][0] for r in rows] == [1.0, 2.0, 6.0, 6.1, 6.2, 10.0, 11.0]
+
+
+def test_forces_moment_files_are_not_read_as_forces(tmp_path):
+    import dam_break_post as post
+    fo = tmp_path / "postProcessing" / "forces0" / "0"
+    _dat(str(fo / "force.dat"), [(0.1, 1.0)])
+    _dat(str(fo / "moment.dat"), [(0.1, -5.0)])
+    _dat(str(tmp_path / "postProcessing" / "forces0" / "0.5" / "force.dat"), [(0.6, 2.0)])
+    _dat(str(tmp_path / "postProcessing" / "forces0" / "0.5" / "moment_0.5.dat"), [(0.6, -7.0)])
+    rows = post.read_fo_dat(str(tmp_path), "forces0")
+    assert [(r[0], r[1][0]) for r in rows] == [(0.1, 1.0), (0.6, 2.0)]

@@ -124,7 +124,9 @@ def read_field(path, n_cells=None):
 def read_fo_dat(case_dir, fo_name):
     """Rows (t, [values...]) of a function object's .dat files, restarts merged: data of a later
     start directory replace the earlier rows after its start time (the row at the start time
-    itself is the last step of the earlier run: a restart does not execute it again)."""
+    itself is the last step of the earlier run: a restart does not execute it again). A second
+    restart from the same time writes beside the first file, as `<name>_<start>.dat`; it is the
+    later run and replaces that file's rows after the start time in the same way."""
     starts = []
     for d in glob.glob(os.path.join(case_dir, "postProcessing", fo_name, "*")):
         try:
@@ -133,18 +135,22 @@ def read_fo_dat(case_dir, fo_name):
             pass
     rows = []
     for t0, d in sorted(starts):
-        files = sorted(glob.glob(os.path.join(d, "*.dat")))
-        files = [f for f in files if not f.endswith("moment.dat")]
-        if not files:
-            continue
-        new = []
-        for line in open(files[0]):
-            if line.startswith("#") or not line.strip():
-                continue
-            nums = [float(x) for x in re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?",
-                                                  line.replace("(", " ").replace(")", " "))]
-            new.append((nums[0], nums[1:]))
-        rows = [r for r in rows if r[0] < t0 + 1e-9 * max(1.0, abs(t0))] + new
+        # (stem without a restart's suffix, written by a restart?, path); forces' moment.dat out
+        files = []
+        for f in glob.glob(os.path.join(d, "*.dat")):
+            stem = os.path.basename(f)[:-4]
+            m = re.fullmatch(r"(.*)_" + re.escape(os.path.basename(d)), stem)
+            files.append((m.group(1) if m else stem, m is not None, f))
+        files = sorted(x for x in files if x[0] != "moment")
+        for _, _, f in files[: 2 if len(files) > 1 and files[1][1] else 1]:
+            new = []
+            for line in open(f):
+                if line.startswith("#") or not line.strip():
+                    continue
+                nums = [float(x) for x in re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?",
+                                                      line.replace("(", " ").replace(")", " "))]
+                new.append((nums[0], nums[1:]))
+            rows = [r for r in rows if r[0] < t0 + 1e-9 * max(1.0, abs(t0))] + new
     return rows
 
 
