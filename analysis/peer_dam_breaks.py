@@ -63,6 +63,9 @@ def observables(run: str, times: List[float], band: float) -> Dict[str, object]:
         "max_wall_penetration_dx": m["max_wall_penetration_dx"],
         "max_density_deviation": float(dev[worst]),
         "max_density_deviation_t": float(s["t"][worst]),
+        # where (t, x, y), from runs whose summary records it
+        "max_wall_penetration_at": m.get("max_wall_penetration_at"),
+        "max_density_deviation_at": m.get("max_density_deviation_at"),
         "max_mechanical_energy_rise_relative": m["max_mechanical_energy_rise_relative"],
         "mass_balance_error_relative": m.get("mass_balance_error_relative", m["mass_change_relative"]),
         "escaped_mass_relative": m.get("escaped_mass", 0.0) / float(s["mass"][0]),
@@ -100,9 +103,18 @@ def markdown(results: List[dict], refs: List[tuple]) -> str:
     out = ["# Peers' dam breaks", "", "## Health over the whole run", "",
            "| run | Δx | h/Δx | status | t_end | steps | deepest behind a wall (Δx) | max abs(ρ/ρ0 − 1) (at t) | max energy rise | mass balance | escaped mass |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def where(at):
+        return f" at ({at['x']:.3f}, {at['y']:.3f})" if at else ""
+
+    def when(at):
+        return f" (t = {at['t']:.4g})" if at else ""
+
     for r in results:
+        pen, rho = r.get("max_wall_penetration_at"), r.get("max_density_deviation_at")
         out.append(f"| `{r['run']}` | {r['dx']:g} | {r['h_over_dx']:g} | {r['status']} | {r['t_end']:.4g} | {r['steps']} | "
-                   f"{r['max_wall_penetration_dx']:.3g} | {r['max_density_deviation']:.3g} ({r['max_density_deviation_t']:.3g}) | "
+                   f"{r['max_wall_penetration_dx']:.3g}{when(pen)}{where(pen)} | "
+                   f"{r['max_density_deviation']:.3g} ({r['max_density_deviation_t']:.3g}){where(rho)} | "
                    f"{r['max_mechanical_energy_rise_relative']:.2e} | {r['mass_balance_error_relative']:.1e} | {r['escaped_mass_relative']:.2%} |")
     for key, name in (("front_x", "Surge front x"), ("left_height", "Water height on the left wall")):
         out += ["", f"## {name}", ""]

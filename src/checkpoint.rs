@@ -37,6 +37,11 @@ pub struct RunState {
     #[serde(with = "extended")]
     pub max_energy_rise: f64,
     pub max_penetration: f64,
+    /// Where and when the two maxima above were reached (None from older checkpoints).
+    #[serde(default)]
+    pub max_rho_dev_at: Option<crate::diagnostics::At>,
+    #[serde(default)]
+    pub max_penetration_at: Option<crate::diagnostics::At>,
     pub t_violation: f64,
     pub wall_seconds: f64,
     pub phase_seconds: [f64; 5],

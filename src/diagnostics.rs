@@ -117,6 +117,32 @@ pub fn check_health(s: &Scene) -> Result<(), String> {
     Ok(())
 }
 
+/// Where and when a run's extreme was reached (summary.json `max_wall_penetration_at`,
+/// `max_density_deviation_at`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct At {
+    pub t: f64,
+    pub x: f64,
+    pub y: f64,
+}
+
+impl At {
+    pub fn of(s: &Scene, i: usize) -> At {
+        At { t: s.t, x: s.fluid.x[i], y: s.fluid.y[i] }
+    }
+}
+
+/// The largest of `(index, value)` pairs, the first of equal ones (the same for any split of
+/// a parallel reduction).
+#[inline]
+pub fn first_max(a: (usize, f64), b: (usize, f64)) -> (usize, f64) {
+    if b.1 > a.1 || (b.1 == a.1 && b.0 < a.0) {
+        b
+    } else {
+        a
+    }
+}
+
 /// The deepest particle of the fluid set (fluid or open-boundary buffer) behind a wall or body
 /// surface: (index, depth ≥ 0). The first ghost layer lies Δx/2 behind the surface; a centre
 /// between the surface and that layer is the known slight overshoot of impacts, reported in
@@ -124,10 +150,7 @@ pub fn check_health(s: &Scene) -> Result<(), String> {
 pub fn wall_penetration(s: &Scene) -> (usize, f64) {
     let f = &s.fluid;
     let (d, bodies) = (&s.case.domain, &s.bodies[..]);
-    (0..f.len())
-        .into_par_iter()
-        .map(|i| (i, crate::scene::nearest_wall(d, bodies, [f.x[i], f.y[i]]).map_or(0.0, |(dist, _)| (-dist).max(0.0))))
-        .reduce(|| (0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+    (0..f.len()).into_par_iter().map(|i| (i, crate::scene::nearest_wall(d, bodies, [f.x[i], f.y[i]]).map_or(0.0, |(dist, _)| (-dist).max(0.0)))).reduce(|| (0, 0.0), first_max)
 }
 
 /// Fluid heat at one time.

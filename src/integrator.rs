@@ -55,8 +55,9 @@ pub struct Integrator {
     /// Particle-steps at which the impermeability guard acted (`impermeable`).
     pub wall_corrections: u64,
     /// Deepest fluid particle behind a wall or body surface at the end of any step of this run
-    /// segment (`impermeable` measures it).
+    /// segment (`impermeable` measures it), and where.
     pub max_penetration: f64,
+    pub max_penetration_at: Option<crate::diagnostics::At>,
 }
 
 impl Integrator {
@@ -222,9 +223,12 @@ impl Integrator {
         if sc.terms.shifting {
             self.shift(s, sc);
         }
-        let (corrected, depth) = impermeable(s);
+        let (corrected, (deepest, depth)) = impermeable(s);
         self.wall_corrections += corrected;
-        self.max_penetration = self.max_penetration.max(depth);
+        if depth > self.max_penetration {
+            self.max_penetration = depth;
+            self.max_penetration_at = Some(crate::diagnostics::At::of(s, deepest));
+        }
         s.wrap_periodic();
         if let Some(os) = &mut s.open_sides {
             if os.remove_escaped(&mut s.fluid, &s.eos) {
@@ -319,17 +323,17 @@ impl Integrator {
 
 /// Impermeability guard (our choice): a fluid particle whose centre lies behind a wall or body
 /// surface loses the part of its velocity that points further in. Returns how many particles
-/// it corrected and the depth of the deepest fluid particle behind a surface (0 if none), so
-/// that the penetration is known at every step. The ghost pressure of eq. 13 cannot carry a
+/// it corrected and the deepest fluid particle behind a surface (index, depth; depth 0 if
+/// none), so that the penetration is known at every step. The ghost pressure of eq. 13 cannot carry a
 /// film one or two particles thick (the half support of ghosts below a particle with p ≈ 0
 /// gives about half its weight), so such films sink slowly into the wall (`dam_break_cylinder`
 /// at Δx = 0.01 stopped at t = 1.70 s with a film on the cylinder 0.52Δx inside).
 /// Well-resolved flows never trigger it; the count is `wall_velocity_corrections` in
 /// summary.json.
-pub fn impermeable(s: &mut Scene) -> (u64, f64) {
+pub fn impermeable(s: &mut Scene) -> (u64, (usize, f64)) {
     let (dom, bodies) = (&s.case.domain, &s.bodies);
     if dom.walls.is_empty() && bodies.is_empty() {
-        return (0, 0.0);
+        return (0, (0, 0.0));
     }
     let f = &mut s.fluid;
     let fluid = crate::particles::Kind::Fluid as u8;
@@ -340,7 +344,7 @@ pub fn impermeable(s: &mut Scene) -> (u64, f64) {
         .enumerate()
         .map(|(i, ((vx, vy), (x, y)))| {
             if kind[i] != fluid {
-                return (0, 0.0);
+                return (0, (i, 0.0));
             }
             match nearest_wall(dom, bodies, [*x, *y]) {
                 Some((dist, n)) if dist < 0.0 => {
@@ -348,13 +352,13 @@ pub fn impermeable(s: &mut Scene) -> (u64, f64) {
                     if un < 0.0 {
                         *vx -= un * n[0];
                         *vy -= un * n[1];
-                        (1, -dist)
+                        (1, (i, -dist))
                     } else {
-                        (0, -dist)
+                        (0, (i, -dist))
                     }
                 }
-                _ => (0, 0.0),
+                _ => (0, (i, 0.0)),
             }
         })
-        .reduce(|| (0, 0.0), |a, b| (a.0 + b.0, a.1.max(b.1)))
+        .reduce(|| (0, (0, 0.0)), |a, b| (a.0 + b.0, crate::diagnostics::first_max(a.1, b.1)))
 }

@@ -4,7 +4,7 @@ use crate::boundary::open::fluid_count;
 use crate::case::Case;
 use crate::cases;
 use crate::checkpoint::{self, RunState};
-use crate::diagnostics::{check_health, front_x, totals, wake_statistics, CylinderCoefficients};
+use crate::diagnostics::{check_health, front_x, totals, wake_statistics, At, CylinderCoefficients};
 use crate::integrator::Integrator;
 use crate::output::{FrameData, RunOutput};
 use crate::scene::Scene;
@@ -281,6 +281,8 @@ impl<'a> Run<'a> {
             max_rho_dev: 0.0,
             max_energy_rise: f64::NEG_INFINITY,
             max_penetration: 0.0,
+            max_rho_dev_at: None,
+            max_penetration_at: None,
             t_violation: 0.0,
             wall_seconds: 0.0,
             phase_seconds: [0.0; 5],
@@ -404,10 +406,22 @@ impl<'a> Run<'a> {
         let (scene, scheme, integ, st, c) = (&self.scene, &self.scheme, &self.integ, &mut self.st, &self.cols);
         let t = scene.t;
         // deepest at any step (the guard measures it), and at this output time
-        st.max_penetration = st.max_penetration.max(integ.max_penetration).max(crate::diagnostics::wall_penetration(scene).1);
+        if integ.max_penetration > st.max_penetration {
+            st.max_penetration = integ.max_penetration;
+            st.max_penetration_at = integ.max_penetration_at;
+        }
+        let (deepest, depth) = crate::diagnostics::wall_penetration(scene);
+        if depth > st.max_penetration {
+            st.max_penetration = depth;
+            st.max_penetration_at = Some(At::of(scene, deepest));
+        }
         let tot = totals(scene);
-        let rho_dev = scene.fluid.rho.iter().map(|r| ((r - scene.eos.rho0) / scene.eos.rho0).abs()).fold(0.0, f64::max);
-        st.max_rho_dev = st.max_rho_dev.max(rho_dev);
+        let rho0 = scene.eos.rho0;
+        let (densest, rho_dev) = scene.fluid.rho.iter().map(|r| ((r - rho0) / rho0).abs()).enumerate().fold((0, 0.0), crate::diagnostics::first_max);
+        if rho_dev > st.max_rho_dev {
+            st.max_rho_dev = rho_dev;
+            st.max_rho_dev_at = Some(At::of(scene, densest));
+        }
         // what left through open sides still counts (module boundary::escape)
         let escaped = scene.open_sides.as_ref().map(|o| o.escaped);
         let e = tot.kinetic_energy + tot.potential_energy + tot.elastic_energy + escaped.map_or(0.0, |x| x.energy);
@@ -533,8 +547,10 @@ impl<'a> Run<'a> {
             metrics: Metrics {
                 mass_change_relative: (tot.mass - st.mass0) / st.mass0,
                 max_density_deviation: st.max_rho_dev,
+                max_density_deviation_at: st.max_rho_dev_at,
                 max_mechanical_energy_rise_relative: st.max_energy_rise.is_finite().then_some(st.max_energy_rise),
                 max_wall_penetration_dx: st.max_penetration / scene.dx,
+                max_wall_penetration_at: st.max_penetration_at,
                 wall_velocity_corrections: self.integ.wall_corrections,
                 escaped: scene.open_sides.as_ref().map(|os| {
                     let e = os.escaped;

@@ -2,7 +2,7 @@
 //! apply to a case are left out; a quantity that applies but is unknown is null.
 
 use crate::checkpoint::Origin;
-use crate::diagnostics::WakeStatistics;
+use crate::diagnostics::{At, WakeStatistics};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -66,9 +66,16 @@ impl From<[f64; 5]> for PhaseSeconds {
 pub struct Metrics {
     pub mass_change_relative: f64,
     pub max_density_deviation: f64,
+    /// The output time and the particle's position (none before a sample).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_density_deviation_at: Option<At>,
     /// Largest rise of the mechanical energy over its start, relative (null before a sample).
     pub max_mechanical_energy_rise_relative: Option<f64>,
     pub max_wall_penetration_dx: f64,
+    /// The step's end time and the particle's position (none if no particle went behind a
+    /// surface).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_wall_penetration_at: Option<At>,
     pub wall_velocity_corrections: u64,
     /// Open sides (module `boundary::escape`).
     #[serde(flatten, default, skip_serializing_if = "Option::is_none")]

@@ -174,7 +174,7 @@ fn merging_free_surfaces_keep_the_water_volume() {
 /// past the surge's impact on the far wall: with the shift coefficient unlimited it stopped at
 /// t = 0.70 s with a particle 0.9Δx inside the floor (shifting over-corrected the particle-scale
 /// mode, module `scheme::shifting`); now no particle lies more than 0.1Δx behind a wall surface
-/// at any step.
+/// at any step. The summary says where and when the deepest and the densest particle were.
 #[test]
 fn pysph_dam_break_at_h_1_3_keeps_the_particles_out_of_the_walls() {
     let mut case = shipped("dam_break_pysph");
@@ -188,4 +188,24 @@ fn pysph_dam_break_at_h_1_3_keeps_the_particles_out_of_the_walls() {
     eprintln!("dam_break_pysph, Δx = 0.06, h = 1.3Δx, t = 1 s: deepest particle {depth:.4} Δx behind a wall");
     assert_eq!(report.summary.json()["status"], "ok");
     assert!(depth <= 0.1, "a particle reached {depth} Δx behind a wall");
+    let at = |k: &str| ["t", "x", "y"].map(|c| m[k][c].as_f64().unwrap_or_else(|| panic!("{k}.{c} missing: {m}")));
+    let scene = Scene::new(&case).unwrap();
+    if depth > 0.0 {
+        // the particle's recorded position lies exactly that deep behind the nearest surface
+        let [t, x, y] = at("max_wall_penetration_at");
+        let (dist, _) = thermosph::scene::nearest_wall(&case.domain, &scene.bodies, [x, y]).unwrap();
+        eprintln!("deepest at t = {t:.4} s, ({x:.4}, {y:.4})");
+        assert!(t > 0.0 && t <= 1.0 + 1e-9, "t = {t}");
+        assert!((-dist / case.numerics.dx - depth).abs() < 1e-9, "({x}, {y}) is {} Δx behind, the metric says {depth}", -dist / case.numerics.dx);
+    } else {
+        assert!(m.get("max_wall_penetration_at").is_none(), "a location without a penetration: {m}");
+    }
+    // the densest particle: at the output row whose column holds the metric
+    let series = std::fs::read_to_string(report.out.join("series.csv")).unwrap();
+    let (ts, dev) = (common::column(&series, "t"), common::column(&series, "max_density_deviation"));
+    let [t, x, y] = at("max_density_deviation_at");
+    let k = ts.iter().position(|&s| s == t).expect("an output time");
+    assert_eq!(dev[k], m["max_density_deviation"].as_f64().unwrap());
+    assert!(dev.iter().all(|&d| d <= dev[k]));
+    assert!((0.0..=4.0).contains(&x) && y >= 0.0, "({x}, {y})");
 }

@@ -710,7 +710,7 @@ interval = 0.1
 
 /// The impermeability guard (`integrator::impermeable`): a particle behind the cylinder's surface
 /// loses the inward part of its velocity and keeps the tangential part; one moving out, and
-/// one in the fluid, are left alone; the depth of the deepest is returned.
+/// one in the fluid, are left alone; the deepest is returned (the first of equal depths).
 #[test]
 fn impermeability_guard_removes_only_inward_velocity_behind_a_surface() {
     let mut s = Scene::new(&Case::parse(&tank_text(0.05, 1.0, Some(([0.5, 0.5], 0.4)))).unwrap()).unwrap();
@@ -725,11 +725,33 @@ fn impermeability_guard_removes_only_inward_velocity_behind_a_surface() {
         s.fluid.vy[k] = v[1];
     }
     let moved: Vec<[f64; 2]> = (0..s.fluid.len()).map(|i| [s.fluid.vx[i], s.fluid.vy[i]]).collect();
-    let (n, depth) = thermosph::integrator::impermeable(&mut s);
+    let (n, (deepest, depth)) = thermosph::integrator::impermeable(&mut s);
     assert_eq!(n, 1, "exactly the inward particle behind the surface is corrected");
     assert!((depth - 0.01).abs() < 1e-12, "the deepest particle lies 0.01 behind the surface, not {depth}");
+    assert_eq!(deepest, 0, "particles 0 and 1 lie equally deep: the first is reported");
     assert!((s.fluid.vx[0] - 0.3).abs() < 1e-12 && s.fluid.vy[0].abs() < 1e-12, "({}, {})", s.fluid.vx[0], s.fluid.vy[0]);
     for i in 1..s.fluid.len() {
         assert_eq!([s.fluid.vx[i], s.fluid.vy[i]], moved[i], "particle {i} changed");
     }
+}
+
+/// A step records where and when its deepest particle was (summary.json
+/// `max_wall_penetration_at`): a particle put 0.01 behind the cylinder's surface is found
+/// there, at the step's end time.
+#[test]
+fn the_step_records_where_the_deepest_particle_was() {
+    let mut s = Scene::new(&Case::parse(&tank_text(0.05, 1.0, Some(([0.5, 0.5], 0.4)))).unwrap()).unwrap();
+    let (c, r) = ([0.5, 0.5], 0.2);
+    s.fluid.x[0] = c[0];
+    s.fluid.y[0] = c[1] + r - 0.01;
+    let mut sc = thermosph::scheme::Scheme::new(&s);
+    let mut integ = thermosph::integrator::Integrator::default();
+    let dt = integ.prepare(&mut s, &mut sc).unwrap();
+    integ.step(&mut s, &mut sc, dt).unwrap();
+    let at = integ.max_penetration_at.expect("a particle behind the surface");
+    let (dist, _) = thermosph::scene::nearest_wall(&s.case.domain, &s.bodies, [at.x, at.y]).unwrap();
+    eprintln!("deepest {:.3e} at ({:.4}, {:.4}), t = {:.3e}", integ.max_penetration, at.x, at.y, at.t);
+    assert_eq!(at.t, s.t);
+    assert!((-dist - integ.max_penetration).abs() < 1e-14, "({}, {}) lies {} behind, recorded {}", at.x, at.y, -dist, integ.max_penetration);
+    assert!((integ.max_penetration - 0.01).abs() < 1e-3 && (at.x - c[0]).abs() < 1e-3, "{at:?}");
 }
