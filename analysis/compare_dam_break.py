@@ -341,9 +341,11 @@ def compare(sph_dir: str, ref: Optional[str] = None, out: Optional[str] = None,
             row["peak_%s_ref" % comp] = float(rs[c][j])
             row["peak_%s_ref_t_star" % comp] = float(_tstar_of(rs)[j])
             row["rms_diff_%s" % comp] = rms_difference(sph_ts, sph[c], _tstar_of(rs), rs[c])
-            row["mean_%s_sph" % comp] = common.time_average(sph_ts, sph[c])
-            lo, hi = float(np.min(sph_ts)), float(np.max(sph_ts))
-            row["mean_%s_ref" % comp] = common.time_average(_tstar_of(rs), rs[c], lo, hi)
+            # both over the time both cover
+            rts = _tstar_of(rs)
+            lo, hi = max(float(np.min(sph_ts)), float(np.min(rts))), min(float(np.max(sph_ts)), float(np.max(rts)))
+            row["mean_%s_sph" % comp] = common.time_average(sph_ts, sph[c], lo, hi)
+            row["mean_%s_ref" % comp] = common.time_average(rts, rs[c], lo, hi)
         bodies.append(row)
     result["bodies"] = bodies
 

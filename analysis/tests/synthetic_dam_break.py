@@ -125,15 +125,15 @@ def write_sph_run(d, t_frames=(2.43, 4.04)):
     return d
 
 
-def write_reference(d, t_stars=(2.43, 4.04, 5.82, 6.79), offset=SURFACE_OFFSET):
+def write_reference(d, t_stars=(2.43, 4.04, 5.82, 6.79), offset=SURFACE_OFFSET, t_end=T_END):
     os.makedirs(d, exist_ok=True)
-    t = np.round(np.arange(0.0, T_END + 1e-9, 0.02), 10)
+    t = np.round(np.arange(0.0, t_end + 1e-9, 0.02), 10)
     s = _series(t, 1.1, FRONT_OFFSET)
     s.update(heat_air=np.zeros(len(t)), water_area=np.full(len(t), 0.6))
     cols = ["t", "t_star", "front_x", "fx_0", "fy_0", "q_0", "heat_content", "t_mean", "t_max",
             "heat_air", "water_area"]
     _write_csv(os.path.join(d, "series.csv"), cols, s)
-    ts_ = np.round(np.arange(0.0, T_END + 1e-9, 0.001), 10)
+    ts_ = np.round(np.arange(0.0, t_end + 1e-9, 0.001), 10)
     ss = _series(ts_, 1.1, FRONT_OFFSET)
     ss["water_area"] = np.full(len(ts_), 0.6)
     _write_csv(os.path.join(d, "series_steps.csv"),

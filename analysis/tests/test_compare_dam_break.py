@@ -224,6 +224,20 @@ def test_compare_dam_break_end_to_end(synthetic_case):
     json.load(open(os.path.join(out, "compare_dam_break.json")))
 
 
+def test_body_means_are_over_the_common_window(tmp_path):
+    """An SPH run longer than the reference (the single cylinder to t* = 47.63 against a twin to
+    8.90): each mean is over the time both cover, not the reference held at its last value."""
+    sph = syn.write_sph_run(str(tmp_path / "sph"))
+    ref = syn.write_reference(str(tmp_path / "ref" / "medium"), t_stars=(), t_end=0.35)
+    b = cdb.compare(sph, ref, str(tmp_path / "out"), plots=False)["bodies"][0]
+    # q_0 is the same signal in both, mid-ramp at the reference's end
+    assert b["mean_q_ref"] == pytest.approx(b["mean_q_sph"], rel=1e-6)
+    t1 = 0.35
+    exact = syn.Q0 * 0.5 * (t1 - syn.T_HIT) ** 2 / syn.RAMP / t1
+    assert b["mean_q_sph"] == pytest.approx(exact, rel=1e-3)
+    assert b["mean_fx_ref"] == pytest.approx(1.1 * b["mean_fx_sph"], rel=1e-4)  # sampled at 0.01 and 0.001 s
+
+
 def test_compare_dam_break_cli(synthetic_case):
     sph, ref, out = synthetic_case
     r = subprocess.run([sys.executable, os.path.join(REPO, "analysis", "compare_dam_break.py"),

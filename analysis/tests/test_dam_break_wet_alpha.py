@@ -1,6 +1,6 @@
 """The wet threshold A of the dam-break twins (dam_break_case.py, run_dam_break.py --wet-alpha,
-wet_table.py): the default case is the A = 0.99 one, another A changes exactly the heated faces'
-fraction and the water route's diffusivity scale (rho_w - rho_a) kappa / A."""
+wet_table.py): the default case is the A = 0.5 one (the interface), another A changes exactly the
+heated faces' fraction and the water route's diffusivity scale (rho_w - rho_a) kappa / A."""
 import csv
 import os
 import subprocess
@@ -33,10 +33,11 @@ def _case(tmp_path, name, scene="cylinder", **kw):
 
 
 @pytest.mark.parametrize("scene", ["cylinder", "strip_surge"])
-def test_default_is_a_0_99_and_another_a_changes_only_the_wet_lines(tmp_path, scene):
+def test_default_is_a_0_5_and_another_a_changes_only_the_wet_lines(tmp_path, scene):
     default = _case(tmp_path, "default", scene)
-    assert _case(tmp_path, "a099", scene, wet_alpha=0.99) == default
-    other = _case(tmp_path, "a05", scene, wet_alpha=0.5)
+    assert dbc.WET_ALPHA == 0.5
+    assert _case(tmp_path, "a05", scene, wet_alpha=0.5) == default
+    other = _case(tmp_path, "a099", scene, wet_alpha=0.99)
     assert sorted(other) == sorted(default)
     changed = {}
     for f in default:
@@ -44,16 +45,16 @@ def test_default_is_a_0_99_and_another_a_changes_only_the_wet_lines(tmp_path, sc
         for a, b in zip(default[f], other[f]):
             if a != b:
                 changed.setdefault(f, []).append((a.strip(), b.strip()))
-    frac = [('fractionExpr "pos(alpha.water - 0.99)";', 'fractionExpr "pos(alpha.water - 0.5)";')]
+    frac = [('fractionExpr "pos(alpha.water - 0.5)";', 'fractionExpr "pos(alpha.water - 0.99)";')]
     # every transported field's heated patch: theta = 1 where alpha > A
     for f in dbc.TRANSPORTED:
         assert changed.pop(os.path.join("0.orig", f)) == frac * len(dbc.heated_patches(scene))
     # D' = (rho_w - rho_a) kappa min(1, alpha/A): the scale of alpha before the limit
     ctl = changed.pop(os.path.join("system", "controlDict"))
     assert changed == {}
-    assert [b for a, b in ctl if b.startswith("scale")] == ["scale           %.10g;"
-                                                            % ((dbc.RHO_W - dbc.RHO_A) * dbc.KAPPA / 0.5)]
     assert [a for a, b in ctl if a.startswith("scale")] == ["scale           %.10g;"
+                                                            % ((dbc.RHO_W - dbc.RHO_A) * dbc.KAPPA / 0.5)]
+    assert [b for a, b in ctl if b.startswith("scale")] == ["scale           %.10g;"
                                                             % ((dbc.RHO_W - dbc.RHO_A) * dbc.KAPPA / 0.99)]
     assert all(a.startswith(("scale", "//")) for a, _ in ctl), ctl
 

@@ -84,8 +84,12 @@ flow solution is unchanged by that. On each heated body the boundary condition (
 theta = 1 on faces whose cell holds water (alpha > A) and adiabatic elsewhere, so heat
 enters only where water touches the body; there D' = (rho_w - rho_a) kappa exactly, so the
 measured q_b = rho_w c_p kappa 700 int grad(theta).n dA is the applied flux. The wet threshold
-A is WET_ALPHA = 0.99 unless the run sets it (run_dam_break.py --wet-alpha); it also applies
-to the boundary condition of the cross-check routes below.
+A is WET_ALPHA = 0.5 unless the run sets it (run_dam_break.py --wet-alpha): a face is wet where
+its cell lies on the water side of the interface, the alpha = 0.5 contour that the comparisons
+take for the free surface. A = 0.99 (the threshold of runs made before the option) heats a
+share of the wetted faces that falls with every mesh refinement where the interface cells are
+thin or the water aerated, and is no mesh-converged reference (openfoam_ref/README.md, "The wet
+threshold A"). A also applies to the boundary condition of the cross-check routes below.
 Numerics of the water route: limitedLinear01 convection, the matrix relaxed with factor 1 (as
 for every equation of the case: diagonal dominance, a small deferred-correction source) and
 theta clipped to [0, 1] after each step (limitFields): in cells of near-zero heat capacity
@@ -126,7 +130,8 @@ RHO_A = 1.0
 NU_A = 1.48e-5
 TRANSPORTED = ("thetaW", "thetaM", "alphaTheta", "theta")   # scalarTransport fields
 DAIR_FRACTION = 1.0e-5                  # floor of the water-route diffusivity (air), of rho kappa
-WET_ALPHA = 0.99                        # wet threshold A: heated faces and full D' where alpha > A
+WET_ALPHA = 0.5                         # wet threshold A: heated faces and full D' where alpha > A
+LEGACY_WET_ALPHA = 0.99                 # A of the cases written before the threshold was an option
 SPAN = 1.0                              # mesh thickness in z (m): integrals are per metre
 A_PLAIN = 0.146                         # column width a of the plain dam break (m)
 TANK = {"heated": (3.0, 2.0), "plain": (4 * A_PLAIN, 3 * A_PLAIN), "pysph": (4.0, 4.0)}

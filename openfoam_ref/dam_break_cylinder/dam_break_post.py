@@ -52,7 +52,7 @@ and the heat balance of heat_content against int q_walls dt. The strip surge (sc
 "strip_surge", case heat_strip_surge; extract_pool) has the same, q_walls through the floor
 strip, front_x as for the heated scenes (band FRONT_BAND, capped at the tank width 2 m), and
   strip_wet_fraction    = the share of the strip's floor cells with alpha >= 0.5 (wet)
-  strip_heated_fraction = the share with alpha > A, the wet threshold (0.99 unless set: their
+  strip_heated_fraction = the share with alpha > A, the wet threshold (0.5 unless set: their
                           faces take heat, the mask)
 metrics.json of the heated scenes carries wet_alpha, the threshold A of the run.
 """
@@ -430,7 +430,7 @@ def temperature(route, wet_alpha):
 
 def wet_alpha_of(info):
     """The wet threshold A of a case (case_info.json; cases written before the option: 0.99)."""
-    return info.get("wet_alpha", dbc.WET_ALPHA)
+    return info.get("wet_alpha", dbc.LEGACY_WET_ALPHA)
 SOLVER = ("interFoam (OpenFOAM v1912), laminar, PISO 3 correctors, MULES, "
           "maxCo = maxAlphaCo = %s")
 

@@ -10,10 +10,10 @@
 Scratch: $OF_WORK_ROOT/CASE-MESH/ (heat_pool: CASE-VARIANT-MESH/; default openfoam_ref/work/).
 Results: $OF_RESULTS_ROOT/CASE/MESH/ (heat_pool: CASE/VARIANT/MESH/; default
 openfoam_ref/results/). --max-dt other than the default 0.01 s appends _dt<DT> to MESH in both.
---wet-alpha A (heated scenes; default 0.99): the heated faces take heat where their cell holds
-alpha > A, and the water route's diffusivity is (rho_w - rho_a) kappa min(1, alpha/A); another
-A appends _a<A> to MESH in both and puts the results under CASE_wet/ (so that the comparisons
-that read every mesh folder of CASE/ keep to the default set-up).
+--wet-alpha A (heated scenes; default 0.5, the interface): the heated faces take heat where
+their cell holds alpha > A, and the water route's diffusivity is (rho_w - rho_a) kappa
+min(1, alpha/A); another A appends _a<A> to MESH in both and puts the results under CASE_wet/
+(so that the comparisons that read every mesh folder of CASE/ keep to the default set-up).
 
 The run is split into segments that end exactly at the paper's t* values (and at t_end):
 each segment restarts interFoam from the latest time directory with endTime = the next stop
@@ -117,7 +117,7 @@ def main(argv=None):
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--max-co", type=float, default=0.5)
     ap.add_argument("--max-dt", type=float, default=dbc.MAX_DT, help="maxDeltaT (s)")
-    ap.add_argument("--wet-alpha", type=float, default=dbc.WET_ALPHA,
+    ap.add_argument("--wet-alpha", type=float, default=None,
                     help="wet threshold A of the heated faces and the water route's D' "
                          "(heated scenes, 0 < A < 1; default %g)" % dbc.WET_ALPHA)
     ap.add_argument("--no-vtk", action="store_true")
@@ -131,13 +131,15 @@ def main(argv=None):
         ap.error(str(e))
     if not a.max_dt > 0:
         ap.error("--max-dt must be positive (got %g)" % a.max_dt)
+    if a.wet_alpha is not None and not dbc.heated(scene):
+        ap.error("--wet-alpha: case %s has no heated patches" % a.case)
+    if a.wet_alpha is None:
+        a.wet_alpha = dbc.WET_ALPHA
     wet = a.wet_alpha != dbc.WET_ALPHA
     try:
         dbc.check_wet_alpha(a.wet_alpha)
     except ValueError as e:
         ap.error(str(e))
-    if wet and not dbc.heated(scene):
-        ap.error("--wet-alpha: case %s has no heated patches" % a.case)
     ref_dir = os.environ.get("OF_REF_DIR", os.path.dirname(HERE))
     work_root = os.environ.get("OF_WORK_ROOT", os.path.join(ref_dir, "work"))
     res_root = os.environ.get("OF_RESULTS_ROOT", os.path.join(ref_dir, "results"))

@@ -4,14 +4,14 @@
     python3 openfoam_ref/dam_break_cylinder/wet_table.py [REPO_ROOT]
     python3 openfoam_ref/dam_break_cylinder/wet_table.py --faces WORK_DIR OUT_CSV
 
-Markdown tables to stdout: for every interFoam run of dam_break_cylinder (A = 0.99:
+Markdown tables to stdout: for every interFoam run of dam_break_cylinder (the default A:
 openfoam_ref/results/dam_break_cylinder/<mesh>/; other A: results/dam_break_cylinder_wet/
-<mesh>_a<A>/) and the SPH runs results/dam_break_cylinder{,_isothermal}_dx{0.02,0.01,0.005}/
-(D/dx = 10, 20, 40; those found; a run that ends early gives – after its end): T_mean - 300 K at the snapshot t*, the mean heat flow into the cylinder over
-t* <= 8.90 and the heat-balance residual; the rise within each window between the t*; then,
-per mesh, the rise each A adds to the A = 0.99 run as a share of the SPH - interFoam
-(A = 0.99) difference at each t*; the time mean of each body_wet.csv found (--faces) over
-the windows; and, per window, the wet share and the heat per metre of wetted perimeter,
+<mesh>_a<A>/; A from metrics.json) and the SPH runs
+results/dam_break_cylinder{,_isothermal}_dx{0.02,0.01,0.005}/ (D/dx = 10, 20, 40; those found;
+a run that ends early gives – after its end): T_mean - 300 K at the snapshot t*, the mean heat
+flow into the cylinder over t* <= 8.90 and the heat-balance residual; the rise within each
+window between the t*; the time mean of each body_wet.csv found (--faces) over the windows;
+and, per window, the wet share and the heat per metre of wetted perimeter,
 ∫q_0 dt / (πD ∫share dt), of the interFoam runs (share of faces with alpha > A, the faces that
 take heat there) and of the SPH runs with a near_wall.csv (wet_share,
 analysis/near_wall.py).
@@ -70,20 +70,21 @@ def body_wet_fractions(case_dir, out_csv, patch="body0"):
     post.write_csv(out_csv, cols, rows)
 
 
+def run_dirs(root, mesh):
+    """[(A, folder)] of the committed interFoam runs on a mesh, A falling (the default A's in
+    results/dam_break_cylinder/, the others' in results/dam_break_cylinder_wet/)."""
+    res = os.path.join(root, "openfoam_ref/results")
+    dirs = [os.path.join(res, "dam_break_cylinder", mesh)] + glob.glob(
+        os.path.join(res, "dam_break_cylinder_wet", mesh + "_a*"))
+    found = [(json.load(open(os.path.join(d, "metrics.json"))).get("wet_alpha", dbc.LEGACY_WET_ALPHA), d)
+             for d in dirs if os.path.isfile(os.path.join(d, "metrics.json"))]
+    return sorted(found, key=lambda x: -x[0])
+
+
 def openfoam_runs(root):
     """[(mesh, A, metrics)] of the committed interFoam runs, coarse to fine, A falling."""
-    out = []
-    for mesh in MESHES:
-        found = []
-        p = os.path.join(root, "openfoam_ref/results/dam_break_cylinder", mesh, "metrics.json")
-        if os.path.isfile(p):
-            found.append(json.load(open(p)))
-        for p in glob.glob(os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet",
-                                        mesh + "_a*", "metrics.json")):
-            found.append(json.load(open(p)))
-        for m in sorted(found, key=lambda m: -m.get("wet_alpha", dbc.WET_ALPHA)):
-            out.append((mesh, m.get("wet_alpha", dbc.WET_ALPHA), m))
-    return out
+    return [(mesh, a, json.load(open(os.path.join(d, "metrics.json"))))
+            for mesh in MESHES for a, d in run_dirs(root, mesh)]
 
 
 def openfoam_row(m):
@@ -122,24 +123,19 @@ def main():
     print("| run | A | " + " | ".join("t* = %.2f" % ts for ts in T_STARS)
           + " | mean q_0 (MW/m), t* ≤ 8.90 | heat balance |")
     print("|---|---|" + "---|" * (len(T_STARS) + 2))
-    base = {}
     windows = []
     for mesh, a, m in runs:
         rise, q, err = openfoam_row(m)
-        if a == dbc.WET_ALPHA:
-            base[mesh] = rise
         windows.append(("interFoam %s" % mesh, "%g" % a, rise))
         print("| interFoam %s | %g | %s | %s | %+.3f %% |" % (
             mesh, a, " | ".join(_k(v) for v in rise), "–" if q is None else "%.2f" % (q / 1e6),
             100 * err))
-    sph = {}
     for label, case in SPH:
         for ddx, dx in SPH_DX:
             p = os.path.join(root, "results", "%s_dx%s" % (case, dx), "series.csv")
             if not os.path.isfile(p):
                 continue
             rise, q, err = sph_row(p)
-            sph[(label, ddx)] = rise
             windows.append(("%s, D/Δx = %d" % (label, ddx), "–", rise))
             print("| %s, D/Δx = %d | – | %s | %s | %s |" % (
                 label, ddx, " | ".join(_k(v) for v in rise), "–" if q is None else "%.2f" % (q / 1e6),
@@ -153,35 +149,11 @@ def main():
     for label, a, rise in windows:
         inc = [None if r is None or p is None else r - p for p, r in zip([0.0] + rise[:-1], rise)]
         print("| %s | %s | %s |" % (label, a, " | ".join(_k(v) for v in inc)))
-    print()
-    print("Rise added by A (K) over the same mesh's A = 0.99 run, and as a share of the "
-          "SPH − interFoam (A = 0.99) difference, SPH at D/Δx = 20:")
-    print()
-    print("| mesh, A | against | " + " | ".join("t* = %.2f" % ts for ts in T_STARS) + " |")
-    print("|---|---|" + "---|" * len(T_STARS))
-    for mesh, a, m in runs:
-        if a == dbc.WET_ALPHA or mesh not in base:
-            continue
-        rise = openfoam_row(m)[0]
-        for label, _ in SPH:
-            s = sph.get((label, 20))
-            if s is None:
-                continue
-            cells = []
-            for r, b, sv in zip(rise, base[mesh], s):
-                if r is None or b is None:
-                    cells.append("–")
-                    continue
-                gap = sv - b
-                cells.append("%+.2f K of %+.2f K (%s)" % (
-                    r - b, gap, "%.0f %%" % (100 * (r - b) / gap) if abs(gap) > 0.5 else "gap < 0.5 K"))
-            print("| %s, %g | %s | %s |" % (mesh, a, label, " | ".join(cells)))
-    # one body_wet.csv per mesh (the shares do not depend on A): the A = 0.99 run's, else an A run's
+    # one body_wet.csv per mesh (the shares do not depend on A): that of the highest A holding one
     wet = []
     for mesh in MESHES:
-        base = os.path.join(root, "openfoam_ref/results/dam_break_cylinder", mesh, "body_wet.csv")
-        found = ([base] if os.path.isfile(base) else []) + sorted(glob.glob(os.path.join(
-            root, "openfoam_ref/results/dam_break_cylinder_wet", mesh + "_a*", "body_wet.csv")))
+        found = [os.path.join(d, "body_wet.csv") for _, d in run_dirs(root, mesh)
+                 if os.path.isfile(os.path.join(d, "body_wet.csv"))]
         wet += [(mesh, found[0])] if found else []
     if not wet:
         return
@@ -236,14 +208,10 @@ def wetted_length_table(root, wet):
         if mesh not in wet:
             continue
         shares = _rows(wet[mesh])
-        base = os.path.join(root, "openfoam_ref/results/dam_break_cylinder", mesh, "series.csv")
-        if os.path.isfile(base):
-            runs.append(("interFoam %s, A = 0.99" % mesh, _rows(base), shares, "wet_0.99"))
-        for p in sorted(glob.glob(os.path.join(root, "openfoam_ref/results/dam_break_cylinder_wet",
-                                               mesh + "_a*", "series.csv")), reverse=True):
-            a = float(os.path.basename(os.path.dirname(p)).split("_a")[1])
-            if "wet_%g" % a in shares[0]:
-                runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(p), shares, "wet_%g" % a))
+        for a, d in run_dirs(root, mesh):
+            if "wet_%g" % a in shares[0] and os.path.isfile(os.path.join(d, "series.csv")):
+                runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(os.path.join(d, "series.csv")),
+                             shares, "wet_%g" % a))
     for ddx, dx in SPH_DX:
         d = os.path.join(root, "results", "dam_break_cylinder_isothermal_dx%s" % dx)
         if os.path.isfile(os.path.join(d, "near_wall.csv")):
