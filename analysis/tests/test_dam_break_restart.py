@@ -2,14 +2,9 @@
 as many digits as a write interval needs, and reads a restart's fields from the name its
 controlDict's timePrecision gives; set_control raises timePrecision to the restart directory's."""
 import os
-import sys
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CASE_DIR = os.path.join(REPO, "openfoam_ref", "dam_break_cylinder")
-if CASE_DIR not in sys.path:
-    sys.path.insert(0, CASE_DIR)
-import dam_break_case as dbc  # noqa: E402
-import run_dam_break as rdb  # noqa: E402
+import dam_break_case as dbc  # the twins' scripts, on the path by conftest.py
+import run_dam_break as rdb
 
 
 def _control(d):

@@ -8,12 +8,9 @@ import sys
 
 import pytest
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CASE_DIR = os.path.join(REPO, "openfoam_ref", "dam_break_cylinder")
-if CASE_DIR not in sys.path:
-    sys.path.insert(0, CASE_DIR)
-import dam_break_case as dbc  # noqa: E402
-import wet_table  # noqa: E402
+import dam_break_case as dbc  # the twins' scripts, on the path by conftest.py
+import wet_table
+from conftest import TWINS as CASE_DIR
 
 
 def _files(d):
