@@ -206,6 +206,7 @@ SCENES = {
                          "metrics": {"t_mean_rise": {"read": _at("t_mean", 300.0), "at": True}, "q_walls": {"read": _at("q_walls"), "at": True}}},
     "heated_cylinder_potential": {"twin": ("heated_cylinder_potential", ["--pe", "300"]),
                                   "metrics": {"nu_mean": {"read": _summary_metric("nu_mean"), "at": False, "exact": lambda d, at: heat_problems.cylinder_exact()}}},
+    "dam_break_cylinder": {"twin": ("dam_break_cylinder", []), "metrics": HEATED_DAM_BREAK},
     "dam_break_two_cylinders": {"twin": ("dam_break_two_cylinders", []), "metrics": HEATED_DAM_BREAK},
     "dam_break_cylinder_square": {"twin": ("dam_break_cylinder_square", []), "metrics": HEATED_DAM_BREAK},
 }
