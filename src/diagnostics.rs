@@ -132,6 +132,16 @@ impl At {
     }
 }
 
+/// A running maximum and where it was reached: `value` replaces `max` (and `at` its place) only
+/// when it exceeds it.
+#[inline]
+pub fn raise(max: &mut f64, at: &mut Option<At>, value: f64, place: impl FnOnce() -> Option<At>) {
+    if value > *max {
+        *max = value;
+        *at = place();
+    }
+}
+
 /// The largest of `(index, value)` pairs, the first of equal ones (the same for any split of
 /// a parallel reduction).
 #[inline]

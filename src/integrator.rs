@@ -225,10 +225,7 @@ impl Integrator {
         }
         let (corrected, (deepest, depth)) = impermeable(s);
         self.wall_corrections += corrected;
-        if depth > self.max_penetration {
-            self.max_penetration = depth;
-            self.max_penetration_at = Some(crate::diagnostics::At::of(s, deepest));
-        }
+        crate::diagnostics::raise(&mut self.max_penetration, &mut self.max_penetration_at, depth, || Some(crate::diagnostics::At::of(s, deepest)));
         s.wrap_periodic();
         if let Some(os) = &mut s.open_sides {
             if os.remove_escaped(&mut s.fluid, &s.eos) {

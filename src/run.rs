@@ -4,7 +4,7 @@ use crate::boundary::open::fluid_count;
 use crate::case::Case;
 use crate::cases;
 use crate::checkpoint::{self, RunState};
-use crate::diagnostics::{check_health, front_x, totals, wake_statistics, At, CylinderCoefficients};
+use crate::diagnostics::{check_health, front_x, raise, totals, wake_statistics, At, CylinderCoefficients};
 use crate::integrator::Integrator;
 use crate::output::{FrameData, RunOutput};
 use crate::scene::Scene;
@@ -406,22 +406,13 @@ impl<'a> Run<'a> {
         let (scene, scheme, integ, st, c) = (&self.scene, &self.scheme, &self.integ, &mut self.st, &self.cols);
         let t = scene.t;
         // deepest at any step (the guard measures it), and at this output time
-        if integ.max_penetration > st.max_penetration {
-            st.max_penetration = integ.max_penetration;
-            st.max_penetration_at = integ.max_penetration_at;
-        }
+        raise(&mut st.max_penetration, &mut st.max_penetration_at, integ.max_penetration, || integ.max_penetration_at);
         let (deepest, depth) = crate::diagnostics::wall_penetration(scene);
-        if depth > st.max_penetration {
-            st.max_penetration = depth;
-            st.max_penetration_at = Some(At::of(scene, deepest));
-        }
+        raise(&mut st.max_penetration, &mut st.max_penetration_at, depth, || Some(At::of(scene, deepest)));
         let tot = totals(scene);
         let rho0 = scene.eos.rho0;
         let (densest, rho_dev) = scene.fluid.rho.iter().map(|r| ((r - rho0) / rho0).abs()).enumerate().fold((0, 0.0), crate::diagnostics::first_max);
-        if rho_dev > st.max_rho_dev {
-            st.max_rho_dev = rho_dev;
-            st.max_rho_dev_at = Some(At::of(scene, densest));
-        }
+        raise(&mut st.max_rho_dev, &mut st.max_rho_dev_at, rho_dev, || Some(At::of(scene, densest)));
         // what left through open sides still counts (module boundary::escape)
         let escaped = scene.open_sides.as_ref().map(|o| o.escaped);
         let e = tot.kinetic_energy + tot.potential_energy + tot.elastic_energy + escaped.map_or(0.0, |x| x.energy);
