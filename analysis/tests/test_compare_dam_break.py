@@ -15,11 +15,10 @@ import compare_dam_break as cdb
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import synthetic_dam_break as syn  # noqa: E402
+import dam_break_post as post  # noqa: E402  (the twins' scripts, on the path by conftest.py)
+from conftest import TWINS as OF_DAM  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(HERE))
-OF_DAM = os.path.join(REPO, "openfoam_ref", "dam_break_cylinder")
-sys.path.insert(0, OF_DAM)
-import dam_break_post as post  # noqa: E402
 
 
 # ------------------------------------------------------------------------- distance between curves

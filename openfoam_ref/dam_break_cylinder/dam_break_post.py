@@ -135,14 +135,15 @@ def read_fo_dat(case_dir, fo_name):
             pass
     rows = []
     for t0, d in sorted(starts):
-        # (stem without a restart's suffix, written by a restart?, path); forces' moment.dat out
+        # (stem without a restart's suffix, written by a restart?, path); forces' moment.dat out;
+        # the first stem's files, the first run's before the restart's
         files = []
         for f in glob.glob(os.path.join(d, "*.dat")):
             stem = os.path.basename(f)[:-4]
             m = re.fullmatch(r"(.*)_" + re.escape(os.path.basename(d)), stem)
             files.append((m.group(1) if m else stem, m is not None, f))
         files = sorted(x for x in files if x[0] != "moment")
-        for _, _, f in files[: 2 if len(files) > 1 and files[1][1] else 1]:
+        for _, _, f in (x for x in files if x[0] == files[0][0]):
             new = []
             for line in open(f):
                 if line.startswith("#") or not line.strip():

@@ -71,20 +71,22 @@ def body_wet_fractions(case_dir, out_csv, patch="body0"):
 
 
 def run_dirs(root, mesh):
-    """[(A, folder)] of the committed interFoam runs on a mesh, A falling (the default A's in
-    results/dam_break_cylinder/, the others' in results/dam_break_cylinder_wet/)."""
+    """[(A, folder, metrics)] of the committed interFoam runs on a mesh, A falling (the
+    default A's in results/dam_break_cylinder/, the others' in results/dam_break_cylinder_wet/)."""
     res = os.path.join(root, "openfoam_ref/results")
     dirs = [os.path.join(res, "dam_break_cylinder", mesh)] + glob.glob(
         os.path.join(res, "dam_break_cylinder_wet", mesh + "_a*"))
-    found = [(json.load(open(os.path.join(d, "metrics.json"))).get("wet_alpha", dbc.LEGACY_WET_ALPHA), d)
-             for d in dirs if os.path.isfile(os.path.join(d, "metrics.json"))]
+    found = []
+    for d in dirs:
+        if os.path.isfile(os.path.join(d, "metrics.json")):
+            m = json.load(open(os.path.join(d, "metrics.json")))
+            found.append((m.get("wet_alpha", dbc.LEGACY_WET_ALPHA), d, m))
     return sorted(found, key=lambda x: -x[0])
 
 
 def openfoam_runs(root):
     """[(mesh, A, metrics)] of the committed interFoam runs, coarse to fine, A falling."""
-    return [(mesh, a, json.load(open(os.path.join(d, "metrics.json"))))
-            for mesh in MESHES for a, d in run_dirs(root, mesh)]
+    return [(mesh, a, m) for mesh in MESHES for a, _, m in run_dirs(root, mesh)]
 
 
 def openfoam_row(m):
@@ -152,7 +154,7 @@ def main():
     # one body_wet.csv per mesh (the shares do not depend on A): that of the highest A holding one
     wet = []
     for mesh in MESHES:
-        found = [os.path.join(d, "body_wet.csv") for _, d in run_dirs(root, mesh)
+        found = [os.path.join(d, "body_wet.csv") for _, d, _ in run_dirs(root, mesh)
                  if os.path.isfile(os.path.join(d, "body_wet.csv"))]
         wet += [(mesh, found[0])] if found else []
     if not wet:
@@ -208,7 +210,7 @@ def wetted_length_table(root, wet):
         if mesh not in wet:
             continue
         shares = _rows(wet[mesh])
-        for a, d in run_dirs(root, mesh):
+        for a, d, _ in run_dirs(root, mesh):
             if "wet_%g" % a in shares[0] and os.path.isfile(os.path.join(d, "series.csv")):
                 runs.append(("interFoam %s, A = %g" % (mesh, a), _rows(os.path.join(d, "series.csv")),
                              shares, "wet_%g" % a))
