@@ -17,6 +17,7 @@ ridge a few spacings or cells wide that every solver forms on the wall at late t
     python analysis/peer_dam_breaks.py RUN [RUN ...] [--peer CSV [--peer-scheme S]]
         [--vof openfoam_ref/results/dam_break_pysph/fine] [--times 0.4 0.6 0.8 1.0]
         [--out DIR]   # writes peer_dam_breaks.md and .json into DIR
+    python analysis/peer_dam_breaks.py RUN [RUN ...] --health --out DIR   # the health table alone
 """
 import argparse
 import json
@@ -51,13 +52,26 @@ def left_depth(frame: Dict[str, np.ndarray], dx: float, band: float) -> float:
 
 
 KEYS = ("front_x", "left_height", "left_depth")
+DENSITY_BAND = 0.05
+
+
+def band_misses(s: Dict[str, np.ndarray], band: float = DENSITY_BAND) -> List[Dict[str, float]]:
+    """The output samples whose max abs(ρ/ρ0 − 1) exceeds `band`, each with the elastic energy
+    against its median over the run (a compression of the whole fluid, as at an impact, raises
+    it many times; one stray particle does not) and the largest speed."""
+    el = s["elastic_energy"]
+    med = float(np.median(el))
+    return [{"t": float(s["t"][k]), "deviation": float(s["max_density_deviation"][k]),
+             "elastic_over_median": float(el[k] / med) if med > 0 else float("nan"),
+             "max_speed": float(s["max_speed"][k])}
+            for k in np.flatnonzero(s["max_density_deviation"] > band)]
 
 
 def observables(run: str, times: List[float], band: float, depth_band: float = 0.2) -> Dict[str, object]:
     """Front, left-wall height and mean depth at `times`, and the run's health metrics."""
     num = case_numbers(run)
     s = read_series(run)
-    frames = read_pvd(run)
+    frames = read_pvd(run) if times else []
     rows = []
     for t in times:
         k = int(np.argmin(np.abs(s["t"] - t)))
@@ -81,6 +95,7 @@ def observables(run: str, times: List[float], band: float, depth_band: float = 0
         "max_wall_penetration_dx": m["max_wall_penetration_dx"],
         "max_density_deviation": float(dev[worst]),
         "max_density_deviation_t": float(s["t"][worst]),
+        "density_band_misses": band_misses(s),
         # where (t, x, y), from runs whose summary records it
         "max_wall_penetration_at": m.get("max_wall_penetration_at"),
         "max_density_deviation_at": m.get("max_density_deviation_at"),
@@ -121,8 +136,9 @@ def markdown(results: List[dict], refs: List[tuple]) -> str:
     """Tables of the runs' health and of front and left-wall height against each reference
     (label, rows) of `refs`."""
     out = ["# Peers' dam breaks", "", "## Health over the whole run", "",
-           "| run | Δx | h/Δx | status | t_end | steps | deepest behind a wall (Δx) | max abs(ρ/ρ0 − 1) (at t) | max energy rise | mass balance | escaped mass |",
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| run | Δx | h/Δx | status | t_end | steps | deepest behind a wall (Δx) | max abs(ρ/ρ0 − 1) (at t) | "
+           f"samples over {DENSITY_BAND:.0%}: t (deviation, elastic energy / its median) | max energy rise | mass balance | escaped mass |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 
     def where(at):
         return f" at ({at['x']:.3f}, {at['y']:.3f})" if at else ""
@@ -130,12 +146,20 @@ def markdown(results: List[dict], refs: List[tuple]) -> str:
     def when(at):
         return f" (t = {at['t']:.4g})" if at else ""
 
+    def misses(r):
+        m = r.get("density_band_misses")
+        if m is None:
+            return "—"
+        return "; ".join(f"{x['t']:.3g} ({x['deviation']:.3f}, {x['elastic_over_median']:.1f})" for x in m) or "none"
+
     for r in results:
         pen, rho = r.get("max_wall_penetration_at"), r.get("max_density_deviation_at")
         out.append(f"| `{r['run']}` | {r['dx']:g} | {r['h_over_dx']:g} | {r['status']} | {r['t_end']:.4g} | {r['steps']} | "
                    f"{r['max_wall_penetration_dx']:.3g}{when(pen)}{where(pen)} | "
-                   f"{r['max_density_deviation']:.3g} ({r['max_density_deviation_t']:.3g}){where(rho)} | "
+                   f"{r['max_density_deviation']:.3g} ({r['max_density_deviation_t']:.3g}){where(rho)} | {misses(r)} | "
                    f"{r['max_mechanical_energy_rise_relative']:.2e} | {r['mass_balance_error_relative']:.1e} | {r['escaped_mass_relative']:.2%} |")
+    if not results[0]["rows"]:
+        return "\n".join(out) + "\n"
     for key, name in (("front_x", "Surge front x"), ("left_height", "Water height on the left wall"),
                       ("left_depth", "Mean water depth next to the left wall")):
         out += ["", f"## {name}", ""]
@@ -163,11 +187,13 @@ def main(argv=None) -> int:
     ap.add_argument("--peer-scheme", help="which scheme of the peer CSV to compare with (default: the first)")
     ap.add_argument("--vof", action="append", default=[], help="an interFoam twin's result folder (its series.csv), repeatable")
     ap.add_argument("--times", type=float, nargs="+", default=[0.4, 0.6, 0.8, 1.0])
+    ap.add_argument("--health", action="store_true",
+                    help="the health table alone, from series.csv and summary.json (no frames needed)")
     ap.add_argument("--band", type=float, default=0.078, help="width of the band at the left wall (m)")
     ap.add_argument("--depth-band", type=float, default=0.2, help="width of the band of the mean depth (m)")
     ap.add_argument("--out", default=".")
     a = ap.parse_args(argv)
-    results = [observables(r, a.times, a.band, a.depth_band) for r in a.runs]
+    results = [observables(r, [] if a.health else a.times, a.band, a.depth_band) for r in a.runs]
     refs = []
     peer = read_peer(a.peer) if a.peer else None
     if peer:

@@ -66,3 +66,15 @@ def test_vof_series_reader(tmp_path):
     # a twin extracted with the mean depth
     (d / "series.csv").write_text("t,front_x,left_height,left_depth\n0.4,2.37,1.44,1.41\n")
     assert pdb.read_vof(str(d)) == [{"t": 0.4, "front_x": 2.37, "left_height": 1.44, "left_depth": 1.41}]
+
+
+def test_band_misses_lists_the_samples_over_the_band_with_the_elastic_energy_against_its_median():
+    s = {"t": np.array([0.0, 0.1, 0.2, 0.3, 0.4]),
+         "max_density_deviation": np.array([0.0, 0.01, 0.07, 0.05, 0.051]),
+         "elastic_energy": np.array([1.0, 2.0, 20.0, 2.0, 3.0]),
+         "max_speed": np.array([0.0, 1.0, 4.0, 1.0, 2.0])}
+    # 0.05 itself is inside the band; the median of the elastic energy is 2
+    assert pdb.band_misses(s) == [
+        {"t": 0.2, "deviation": 0.07, "elastic_over_median": 10.0, "max_speed": 4.0},
+        {"t": 0.4, "deviation": 0.051, "elastic_over_median": 1.5, "max_speed": 2.0}]
+    assert pdb.band_misses(s, band=0.1) == []
