@@ -71,6 +71,10 @@ pub struct RunState {
     pub flux_sum: Vec<f64>,
     #[serde(default)]
     pub flux_rows: usize,
+    /// Start of the statistics window those sums were taken for (None before the first, and
+    /// from older checkpoints). A resume whose `t_end` moves the window checks it.
+    #[serde(default)]
+    pub flux_from: Option<f64>,
     /// Open sides of the domain: what left through them (module `boundary::escape`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub escaped: Option<crate::boundary::escape::Escaped>,

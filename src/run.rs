@@ -232,10 +232,11 @@ impl<'a> Run<'a> {
 
     /// The state and outputs of the run in `opts.out`, from its last checkpoint.
     fn resumed(case: &Case, opts: &RunOptions, scene: &mut Scene, scheme: &mut Scheme, integ: &mut Integrator) -> Result<(RunState, RunOutput), String> {
-        let (st, fluid) = checkpoint::read(&opts.out).map_err(|e| format!("cannot resume: {e}"))?;
+        let (mut st, fluid) = checkpoint::read(&opts.out).map_err(|e| format!("cannot resume: {e}"))?;
         if fluid.temperature.is_some() != case.physics.heat {
             return Err("cannot resume: the checkpoint and the case disagree on heat".into());
         }
+        Self::move_flux_window(case, &mut st)?;
         scene.fluid = fluid;
         scene.t = st.t;
         scene.step = st.step;
@@ -254,6 +255,32 @@ impl<'a> Run<'a> {
         }
         let out = RunOutput::reopen(&opts.out, st.frames.clone(), st.series_rows).map_err(|e| format!("cannot resume from {}: {e}", opts.out.display()))?;
         Ok((st, out))
+    }
+
+    /// A resume whose `t_end` moves the statistics window (its second half) from the one the
+    /// checkpoint's local heat-flux sums (nu_local.csv) were taken for: sums that lie wholly
+    /// before the new window are dropped; if the new window starts before the checkpoint, the
+    /// sums cannot be redone for it, and the resume is refused before anything is written.
+    fn move_flux_window(case: &Case, st: &mut RunState) -> Result<(), String> {
+        let tol = 1e-9 * case.output.interval;
+        let (t0, t) = (st.t_start(), st.t);
+        let from = CylinderCoefficients::window_start(t0, case.output.t_end);
+        match st.flux_from {
+            Some(f) if st.flux_rows > 0 && (f - from).abs() > tol => {
+                if from < t - tol {
+                    return Err(format!(
+                        "cannot resume to t_end = {}: its statistics window would start at t = {from}, before the checkpoint's t = {t}, and the local heat-flux sums of nu_local.csv, taken from t = {f}, cannot be redone for it; a t_end of at least {} starts the window at the checkpoint",
+                        case.output.t_end,
+                        2.0 * t - t0
+                    ));
+                }
+                st.flux_sum.clear();
+                st.flux_rows = 0;
+                st.flux_from = None;
+                Ok(())
+            }
+            _ => Ok(()),
+        }
     }
 
     /// A new run's outputs and start state (from the case, or from another run's state).
@@ -297,6 +324,7 @@ impl<'a> Run<'a> {
             open_mt: Some([0.0; 2]),
             flux_sum: Vec::new(),
             flux_rows: 0,
+            flux_from: None,
             escaped: scene.open_sides.as_ref().map(|o| o.escaped),
             initialised_from: origin,
         };
@@ -470,6 +498,7 @@ impl<'a> Run<'a> {
                             *acc += q;
                         }
                         st.flux_rows += 1;
+                        st.flux_from = Some(c.window_start);
                     }
                 }
             }

@@ -165,6 +165,50 @@ fn resumed_series_of_an_earlier_version_gains_the_new_columns() {
     assert!(e.contains("gone"), "{e}");
 }
 
+/// A heated cylinder in the stream (body at 310, stream at 300): its nu_local.csv sums the
+/// local heat flux over the statistics window, the second half of [0, t_end], with a frame
+/// (and checkpoint) every 0.2.
+fn heated_cylinder() -> Case {
+    let mut c = common::stream_past_cylinder();
+    c.physics.heat = true;
+    c.material.cp = Some(1.0);
+    c.material.conductivity = Some(0.01);
+    c.fluid[0].temperature = Some(300.0);
+    c.open_boundary[0].temperature = Some(300.0);
+    c.body[0].temperature = Some(310.0);
+    c.output.frame_every = 2;
+    c.output.t_end = 0.8;
+    c.validate().unwrap();
+    c
+}
+
+/// A resume to a later t_end moves the statistics window. Sums taken wholly before the new
+/// window are dropped: run to 0.4 (window 0.2–0.4, checkpoint at 0.4) and resumed to 0.8
+/// (window 0.4–0.8), nu_local.csv is the uninterrupted run's to 0.8, bit for bit. A window
+/// that would start before the checkpoint cannot be summed again: that resume is refused,
+/// naming the shortest t_end that works, and leaves the run as it was.
+#[test]
+fn resume_to_a_later_end_moves_the_nu_window() {
+    let full = heated_cylinder();
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    run(&full, &opts(&a)).unwrap();
+    let mut first = full.clone();
+    first.output.t_end = 0.4;
+    run(&first, &opts(&b)).unwrap();
+    let before = read(&b, "series.csv");
+    let mut short = full.clone();
+    short.output.t_end = 0.6;
+    let e = resume(&short, &opts(&b), &mut |_, _| {}).unwrap_err();
+    assert!(e.contains("nu_local.csv") && e.contains("at least 0.8"), "{e}");
+    assert_eq!(read(&b, "series.csv"), before, "a refused resume changed the run");
+    resume(&full, &opts(&b), &mut |_, _| {}).unwrap();
+    let nu = read(&a, "nu_local.csv");
+    assert!(nu.lines().count() > 10, "{nu}");
+    assert_eq!(read(&b, "nu_local.csv"), nu, "nu_local.csv differs");
+    assert_eq!(read(&b, "series.csv"), read(&a, "series.csv"), "series.csv differs");
+}
+
 /// The hydrostatic tank at Δx = 0.05 with a frame (and checkpoint) every 0.05 s to t = 0.2.
 fn small_tank() -> Case {
     let mut c = common::shipped("hydrostatic");
