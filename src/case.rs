@@ -293,6 +293,11 @@ pub struct Numerics {
     /// `isothermal` (kept, the shift moving the particle along its isotherm only).
     #[serde(default, skip_serializing_if = "ShiftedTemperature::is_carried")]
     pub shifting_temperature: ShiftedTemperature,
+    /// What the wall guard does with a free-surface particle's shift into a wall (module
+    /// `scheme::shifting`): `slide` (its inward part removed, the rest kept, along the wall) or
+    /// `hold` (dropped: the shift does not move a contact line).
+    #[serde(default, skip_serializing_if = "ContactLineShift::is_slide")]
+    pub contact_line_shift: ContactLineShift,
     /// Fixed time step (optional); it must satisfy every stability limit.
     #[serde(default)]
     pub dt: Option<f64>,
@@ -328,6 +333,20 @@ pub enum ShiftedTemperature {
 impl ShiftedTemperature {
     fn is_carried(&self) -> bool {
         *self == ShiftedTemperature::Carried
+    }
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactLineShift {
+    #[default]
+    Slide,
+    Hold,
+}
+
+impl ContactLineShift {
+    fn is_slide(&self) -> bool {
+        *self == ContactLineShift::Slide
     }
 }
 

@@ -211,6 +211,55 @@ fn shifting_wall_guard_removes_only_the_inward_part() {
     assert!((d[0] * -s + d[1] * -s).abs() < 1e-15 && (d[0] - 0.5).abs() < 1e-15);
 }
 
+/// In F_s the guard drops a shift into the wall whole: the shift is tangent to the surface, and
+/// its part along the wall would move the particle off the surface.
+#[test]
+fn shifting_wall_guard_at_the_surface_drops_a_shift_into_the_wall() {
+    use thermosph::scheme::shifting::guard_wall_at_surface;
+    let n = [1.0, 0.0]; // left wall: inward normal +x
+                        // the surface falls away from the wall at 30°: its tangent towards the wall points up-left
+    let t = [-(30f64.to_radians().cos()), 30f64.to_radians().sin()];
+    assert_eq!(guard_wall_at_surface([0.1 * t[0], 0.1 * t[1]], n), [0.0, 0.0]);
+    // away from the wall, or along it, the shift stays
+    assert_eq!(guard_wall_at_surface([-0.1 * t[0], -0.1 * t[1]], n), [-0.1 * t[0], -0.1 * t[1]]);
+    assert_eq!(guard_wall_at_surface([0.0, 0.2], n), [0.0, 0.2]);
+}
+
+/// At a contact line, `contact_line_shift = "hold"` keeps the free surface's particles on the
+/// surface: PySPH's column (1.03 m × 2.03 m, `dam_break_pysph` with the column PySPH lays out,
+/// h = 2Δx) draining along the left wall, at t = 0.2 s. With `"slide"` (the shipped guard) the
+/// wall's column of particles stands 1.06Δx (Δx = 0.06) and 1.35Δx (Δx = 0.045) above the next
+/// two columns; with `"hold"` the surface there is level within half a spacing.
+#[test]
+fn shifting_holding_the_contact_line_does_not_climb_the_wall() {
+    use thermosph::case::ContactLineShift;
+    use thermosph::run::{run_observed, RunOptions};
+    for (mode, dx, lo, hi) in [(ContactLineShift::Hold, 0.06, -0.5, 0.5), (ContactLineShift::Hold, 0.045, -0.5, 0.5), (ContactLineShift::Slide, 0.06, 0.9, 2.0)] {
+        let mut c = Case::parse(thermosph::cases::shipped("dam_break_pysph").unwrap()).unwrap();
+        c.fluid[0].max = [1.03, 2.03];
+        c.numerics.dx = dx;
+        c.numerics.h_over_dx = 2.0;
+        c.numerics.contact_line_shift = mode;
+        c.output.t_end = 0.2;
+        c.output.frame_every = 0;
+        c.validate().unwrap();
+        let tmp = tempfile::tempdir().unwrap();
+        let opts = RunOptions { out: tmp.path().join("run"), progress: false, overwrite: false };
+        // highest fluid particle in the wall's column (x < Δx) and in the next two
+        let mut tops = [f64::NAN; 2];
+        run_observed(&c, &opts, &mut |s, _| {
+            if (s.t - 0.2).abs() < 1e-9 {
+                let f = &s.fluid;
+                let top = |lo: f64, hi: f64| (0..f.x.len()).filter(|&i| f.kind[i] == 0 && f.x[i] > lo && f.x[i] < hi).map(|i| f.y[i]).fold(f64::MIN, f64::max);
+                tops = [top(0.0, dx), top(dx, 3.0 * dx)];
+            }
+        })
+        .unwrap();
+        let ridge = (tops[0] - tops[1]) / dx;
+        assert!(tops[1] > 1.5 && ridge > lo && ridge < hi, "{mode:?}, Δx = {dx}: the wall's column stands {ridge:.2}Δx above the next ({tops:?})");
+    }
+}
+
 /// One time step of a periodic lattice translating at U = Ma c0 with the displacement mode
 /// ε (−1)^row ŷ (wave vector (0, π/Δx), the stiffest lattice mode at h = 1.3Δx): returns the
 /// mode's amplitude after the step over ε, and the scheme's shift coefficient limit.

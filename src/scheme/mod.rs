@@ -140,6 +140,9 @@ pub struct Scheme {
     pub shift_temperature: Option<crate::case::ShiftedTemperature>,
     /// τ/h of `shifting::along_isotherms`: `ISOTHERM_SPAN` of the case's temperature span over h.
     pub isotherm_gradient: f64,
+    /// `numerics.contact_line_shift = "hold"`: the guard drops a free-surface particle's shift
+    /// into a wall (`shifting::guard_wall_at_surface`).
+    pub hold_contact_line: bool,
 }
 
 /// The constants of the terms, from the case.
@@ -217,6 +220,7 @@ impl Scheme {
                 let (lo, hi) = c.temperature_bounds();
                 shifting::ISOTHERM_SPAN * (hi - lo) / scene.kernel.h
             },
+            hold_contact_line: c.numerics.contact_line_shift == crate::case::ContactLineShift::Hold,
         }
     }
 

@@ -7,7 +7,8 @@
 //! Near the free surface (region F_s) the normal component is removed; isolated particles
 //! (kernel sum below `ISOLATED_KERNEL_SUM`) are not shifted (Sun et al. 2017).
 //! Wall guard (our choice): within `WALL_GUARD` spacings of a wall or body surface the part of
-//! the shift that points into it is removed. Next to a wall the sum mixes the fluid with ghosts
+//! the shift that points into it is removed; with `numerics.contact_line_shift = "hold"` such a
+//! shift of a particle in F_s is dropped whole (`guard_wall_at_surface`). Next to a wall the sum mixes the fluid with ghosts
 //! laid out otherwise (rings in a circle), and at the rear of the heated cylinder it walked
 //! particles into the body (dam_break_cylinder at Δx = 0.01 stopped at t = 0.40 s with a
 //! particle 0.95Δx inside; without shifting 0.18Δx at most). The pressure alone keeps the first
@@ -145,6 +146,22 @@ pub fn guard_wall(d: [f64; 2], n: [f64; 2]) -> [f64; 2] {
     let dn = d[0] * n[0] + d[1] * n[1];
     if dn < 0.0 {
         [d[0] - dn * n[0], d[1] - dn * n[1]]
+    } else {
+        d
+    }
+}
+
+/// The wall guard of a particle in F_s with `numerics.contact_line_shift = "hold"`: its shift,
+/// tangent to the free surface, is dropped if it points into the wall of inward normal `n`.
+/// Removing only the inward part (`guard_wall`, `"slide"`) leaves a shift along the wall, off
+/// the surface where the two meet at an angle: it walks a contact line along the wall, by
+/// O(Δx) (at h = 2Δx the wall's column of particles climbed the left wall of PySPH's dam break
+/// by 1–2 spacings within 0.2 s, and the surge's tip ran ahead on the floor; docs/method.md,
+/// "Shifting").
+#[inline(always)]
+pub fn guard_wall_at_surface(d: [f64; 2], n: [f64; 2]) -> [f64; 2] {
+    if d[0] * n[0] + d[1] * n[1] < 0.0 {
+        [0.0, 0.0]
     } else {
         d
     }
