@@ -71,18 +71,23 @@ fn resumed_run_with_open_boundaries_matches() {
     same_frames(&a, &b);
 }
 
+/// Heat on in a stream case: fluid at `t_fluid`, inflow at 300.
+fn with_heat(mut c: Case, t_fluid: f64) -> Case {
+    c.physics.heat = true;
+    c.material.cp = Some(1.0);
+    c.material.conductivity = Some(0.01);
+    c.fluid[0].temperature = Some(t_fluid);
+    c.open_boundary[0].temperature = Some(300.0);
+    c
+}
+
 /// A heated stream: the heat carried through the buffers is in the checkpoint, so the resumed
 /// run's heat balance is the uninterrupted run's; from a checkpoint written before those
 /// counters existed it is unknown, and reported as null rather than as a wrong number.
 /// The uniform stream with heat on: fluid at `t_fluid` replaced by inflow at 300, to t = 0.6
 /// with a frame (and checkpoint) every third row.
 fn heated_stream(t_fluid: f64) -> Case {
-    let mut c = common::shipped("uniform_stream");
-    c.physics.heat = true;
-    c.material.cp = Some(1.0);
-    c.material.conductivity = Some(0.01);
-    c.fluid[0].temperature = Some(t_fluid);
-    c.open_boundary[0].temperature = Some(300.0);
+    let mut c = with_heat(common::shipped("uniform_stream"), t_fluid);
     c.output.t_end = 0.6;
     c.output.frame_every = 3;
     c.validate().unwrap();
@@ -169,12 +174,7 @@ fn resumed_series_of_an_earlier_version_gains_the_new_columns() {
 /// local heat flux over the statistics window, the second half of [0, t_end], with a frame
 /// (and checkpoint) every 0.2.
 fn heated_cylinder() -> Case {
-    let mut c = common::stream_past_cylinder();
-    c.physics.heat = true;
-    c.material.cp = Some(1.0);
-    c.material.conductivity = Some(0.01);
-    c.fluid[0].temperature = Some(300.0);
-    c.open_boundary[0].temperature = Some(300.0);
+    let mut c = with_heat(common::stream_past_cylinder(), 300.0);
     c.body[0].temperature = Some(310.0);
     c.output.frame_every = 2;
     c.output.t_end = 0.8;
