@@ -276,7 +276,6 @@ impl Integrator {
         let scale = shifting::coefficient(sc.shift_cfl, self.u_max / s.eos.c0, h, sc.shift_limit);
         let (rates, geo, fsr) = (&sc.rates, &sc.geo, &sc.fs_region);
         let fs_on = sc.terms.free_surface;
-        let hold = fs_on && sc.hold_contact_line;
         let guard = shifting::WALL_GUARD * s.dx;
         let (dom, bodies) = (&s.case.domain, &s.bodies);
         // the shift and, within the guard's reach, the normal of the wall it was guarded from
@@ -286,7 +285,7 @@ impl Integrator {
             let d = shifting::displacement(rates[i].shift, scale, fs_on && fsr[i], isolated, g.normal);
             match nearest_wall(dom, bodies, [x, y]) {
                 Some((dist, n)) if dist < guard => {
-                    let d = if hold && fsr[i] { shifting::guard_wall_at_surface(d, n) } else { shifting::guard_wall(d, n) };
+                    let d = if sc.hold_contact_line && fsr[i] { shifting::guard_wall_at_surface(d, n) } else { shifting::guard_wall(d, n) };
                     (d, Some(n))
                 }
                 _ => (d, None),

@@ -265,22 +265,19 @@ impl<'a> Run<'a> {
         let tol = 1e-9 * case.output.interval;
         let (t0, t) = (st.t_start(), st.t);
         let from = CylinderCoefficients::window_start(t0, case.output.t_end);
-        match st.flux_from {
-            Some(f) if st.flux_rows > 0 && (f - from).abs() > tol => {
-                if from < t - tol {
-                    return Err(format!(
-                        "cannot resume to t_end = {}: its statistics window would start at t = {from}, before the checkpoint's t = {t}, and the local heat-flux sums of nu_local.csv, taken from t = {f}, cannot be redone for it; a t_end of at least {} starts the window at the checkpoint",
-                        case.output.t_end,
-                        2.0 * t - t0
-                    ));
-                }
-                st.flux_sum.clear();
-                st.flux_rows = 0;
-                st.flux_from = None;
-                Ok(())
+        if let Some(f) = st.flux_from.filter(|f| st.flux_rows > 0 && (f - from).abs() > tol) {
+            if from < t - tol {
+                return Err(format!(
+                    "cannot resume to t_end = {}: its statistics window would start at t = {from}, before the checkpoint's t = {t}, and the local heat-flux sums of nu_local.csv, taken from t = {f}, cannot be redone for it; a t_end of at least {} starts the window at the checkpoint",
+                    case.output.t_end,
+                    2.0 * t - t0
+                ));
             }
-            _ => Ok(()),
+            st.flux_sum.clear();
+            st.flux_rows = 0;
+            st.flux_from = None;
         }
+        Ok(())
     }
 
     /// A new run's outputs and start state (from the case, or from another run's state).

@@ -140,8 +140,8 @@ pub struct Scheme {
     pub shift_temperature: Option<crate::case::ShiftedTemperature>,
     /// τ/h of `shifting::along_isotherms`: `ISOTHERM_SPAN` of the case's temperature span over h.
     pub isotherm_gradient: f64,
-    /// `numerics.contact_line_shift = "hold"`: the guard drops a free-surface particle's shift
-    /// into a wall (`shifting::guard_wall_at_surface`).
+    /// `numerics.contact_line_shift = "hold"` with shifting and a free surface: the guard drops
+    /// a free-surface particle's shift into a wall (`shifting::guard_wall_at_surface`).
     pub hold_contact_line: bool,
 }
 
@@ -220,7 +220,7 @@ impl Scheme {
                 let (lo, hi) = c.temperature_bounds();
                 shifting::ISOTHERM_SPAN * (hi - lo) / scene.kernel.h
             },
-            hold_contact_line: c.numerics.contact_line_shift == crate::case::ContactLineShift::Hold,
+            hold_contact_line: p.shifting && p.free_surface && c.numerics.contact_line_shift == crate::case::ContactLineShift::Hold,
         }
     }
 
