@@ -871,8 +871,24 @@ def check_wet_alpha(wet_alpha):
         raise ValueError("the wet threshold --wet-alpha must lie in (0, 1) (got %g)" % wet_alpha)
 
 
-def write_case(case_dir, scene, h, t_end=None, max_co=0.5, max_dt=MAX_DT, wet_alpha=WET_ALPHA):
+def column_of(scene, column=None):
+    """The water column (width, height) of a scene, or the given one: the open-top PySPH tank
+    only, inside its walls (ValueError otherwise)."""
+    if column is None:
+        return COLUMN[kind(scene)]
+    if kind(scene) != "pysph":
+        raise ValueError("--column: only the PySPH dam break (scene pysph) takes another column")
+    w, hh = column
+    if not (0.0 < w < TANK["pysph"][0] and 0.0 < hh < TANK["pysph"][1]):
+        raise ValueError("--column %g %g: the column must lie inside the %g m x %g m tank"
+                         % (w, hh, TANK["pysph"][0], TANK["pysph"][1]))
+    return (float(w), float(hh))
+
+
+def write_case(case_dir, scene, h, t_end=None, max_co=0.5, max_dt=MAX_DT, wet_alpha=WET_ALPHA,
+               column=None):
     check_wet_alpha(wet_alpha)
+    column = column_of(scene, column)
     m = Mesh(scene, h)
     nbody = len(m.obstacles)
     write(os.path.join(case_dir, "system/blockMeshDict"), m.block_mesh_dict())
@@ -1022,7 +1038,7 @@ regions
         fieldValues ( volScalarFieldValue alpha.water 1 );
     }
 );
-""" % COLUMN[kind(scene)])
+""" % column)
     write(os.path.join(case_dir, "constant/transportProperties"),
           header(scene, h, "dictionary", "constant", "transportProperties") + """
 phases (water air);
@@ -1059,8 +1075,9 @@ sigma 0;
         [("walls", ["type zeroGradient;"])] + [(b, ["type zeroGradient;"]) for b in bodies]
         + atm["alpha.water"] + fb))
     if not heated(scene):
-        return {"scene": scene, "h": h, "a_over_h": COLUMN[kind(scene)][0] / h, "max_co": max_co,
-                "cells_estimate": m.cells_estimate(), "n_bodies": 0, "t_end": t_end}
+        return {"scene": scene, "h": h, "a_over_h": column[0] / h, "max_co": max_co,
+                "cells_estimate": m.cells_estimate(), "n_bodies": 0, "t_end": t_end,
+                "column": list(column)}
     bc = body_bc(wet_alpha)
     for f in TRANSPORTED:
         write(os.path.join(case_dir, "0.orig", f), field_file(

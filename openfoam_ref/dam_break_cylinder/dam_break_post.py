@@ -476,6 +476,7 @@ def extract_plain(case_dir, res_dir, scene, case, mesh_name):
     os.makedirs(res_dir, exist_ok=True)
     info = json.load(open(os.path.join(case_dir, "case_info.json")))
     kind = dbc.kind(scene)
+    column = list(info.get("column", dbc.COLUMN[kind]))
     spec = UNHEATED[kind]
     m = CaseMesh(case_dir, spec["band"])
     x_max = dbc.TANK[kind][0]
@@ -512,7 +513,7 @@ def extract_plain(case_dir, res_dir, scene, case, mesh_name):
                   "= %s; no surface tension" % info.get("max_co", 0.5),
         "fluids": {"water": {"rho": dbc.RHO_W, "nu": dbc.NU_W},
                    "air": {"rho": dbc.RHO_A, "nu": dbc.NU_A}, "g": dbc.G},
-        "geometry": {"a": dbc.COLUMN[kind][0], "tank": dbc.TANK[kind], "column": dbc.COLUMN[kind],
+        "geometry": {"a": column[0], "tank": dbc.TANK[kind], "column": column,
                      "walls": spec["walls"]},
         "front": "largest x_c + (alpha_c - 0.5) dx_c over cells with alpha_c >= 0.5 and centre "
                  "y_c <= front_band_m, at most %s" % spec["cap"],

@@ -3,13 +3,14 @@
 
     run_dam_break.py --case dam_break_cylinder|dam_break|... --mesh coarse|medium|fine|smoke
                      [--t-end T | --t-star-end TS] [--resume] [--max-co C] [--no-vtk]
-                     [--extract-only] [--wet-alpha A]
+                     [--extract-only] [--wet-alpha A] [--column W H (dam_break_pysph)]
     run_dam_break.py --case heat_pool --variant pool|film --mesh coarse|medium|fine|smoke|n<N>
                      [--max-dt DT] [the options above]
 
 Scratch: $OF_WORK_ROOT/CASE-MESH/ (heat_pool: CASE-VARIANT-MESH/; default openfoam_ref/work/).
 Results: $OF_RESULTS_ROOT/CASE/MESH/ (heat_pool: CASE/VARIANT/MESH/; default
-openfoam_ref/results/). --max-dt other than the default 0.01 s appends _dt<DT> to MESH in both.
+openfoam_ref/results/). --max-dt other than the default 0.01 s appends _dt<DT> to MESH in both,
+--column W H appends _column<W>x<H>.
 --wet-alpha A (heated scenes; default 0.5, the interface): the heated faces take heat where
 their cell holds alpha > A, and the water route's diffusivity is (rho_w - rho_a) kappa
 min(1, alpha/A); another A appends _a<A> to MESH in both and puts the results under CASE_wet/
@@ -120,6 +121,9 @@ def main(argv=None):
     ap.add_argument("--wet-alpha", type=float, default=None,
                     help="wet threshold A of the heated faces and the water route's D' "
                          "(heated scenes, 0 < A < 1; default %g)" % dbc.WET_ALPHA)
+    ap.add_argument("--column", type=float, nargs=2, metavar=("WIDTH", "HEIGHT"), default=None,
+                    help="dam_break_pysph: the water column (m) instead of 1 x 2, e.g. PySPH's "
+                         "particles' 1.03 2.03; results in <mesh>_column<W>x<H>")
     ap.add_argument("--no-vtk", action="store_true")
     ap.add_argument("--extract-only", action="store_true")
     a = ap.parse_args(argv)
@@ -140,11 +144,17 @@ def main(argv=None):
         dbc.check_wet_alpha(a.wet_alpha)
     except ValueError as e:
         ap.error(str(e))
+    if a.column is not None:
+        try:
+            a.column = dbc.column_of(scene, a.column)
+        except ValueError as e:
+            ap.error(str(e))
     ref_dir = os.environ.get("OF_REF_DIR", os.path.dirname(HERE))
     work_root = os.environ.get("OF_WORK_ROOT", os.path.join(ref_dir, "work"))
     res_root = os.environ.get("OF_RESULTS_ROOT", os.path.join(ref_dir, "results"))
     mesh = a.mesh + ("" if a.max_dt == dbc.MAX_DT else "_dt%g" % a.max_dt) \
-        + ("_a%g" % a.wet_alpha if wet else "")
+        + ("_a%g" % a.wet_alpha if wet else "") \
+        + ("_column%gx%g" % a.column if a.column is not None else "")
     res_case = a.case + ("_wet" if wet else "")
     if a.variant is None:
         wd = os.path.join(work_root, "%s-%s" % (a.case, mesh))
@@ -165,7 +175,7 @@ def main(argv=None):
             if os.path.isdir(wd):
                 shutil.rmtree(wd)
             os.makedirs(wd)
-            info = dbc.write_case(wd, scene, h, t_end, a.max_co, a.max_dt, a.wet_alpha)
+            info = dbc.write_case(wd, scene, h, t_end, a.max_co, a.max_dt, a.wet_alpha, a.column)
             info.update(mesh=mesh, case=a.case)
             json.dump(info, open(os.path.join(wd, "case_info.json"), "w"), indent=1)
             log("%s %s: meshing in %s" % (a.case, mesh, wd))
