@@ -298,6 +298,11 @@ pub struct Numerics {
     /// `hold` (dropped: the shift does not move a contact line).
     #[serde(default, skip_serializing_if = "ContactLineShift::is_slide")]
     pub contact_line_shift: ContactLineShift,
+    /// What the artificial viscosity between a free-surface particle and a ghost it approaches
+    /// acts on (module `scheme::momentum`): `approach` (the whole velocity against the wall's)
+    /// or `normal` (its wall-normal part: no braking of a particle sliding along the wall).
+    #[serde(default, skip_serializing_if = "WallAv::is_approach")]
+    pub wall_av: WallAv,
     /// Fixed time step (optional); it must satisfy every stability limit.
     #[serde(default)]
     pub dt: Option<f64>,
@@ -347,6 +352,20 @@ pub enum ContactLineShift {
 impl ContactLineShift {
     fn is_slide(&self) -> bool {
         *self == ContactLineShift::Slide
+    }
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum WallAv {
+    #[default]
+    Approach,
+    Normal,
+}
+
+impl WallAv {
+    fn is_approach(&self) -> bool {
+        *self == WallAv::Approach
     }
 }
 
@@ -851,6 +870,9 @@ impl Case {
         }
         if self.physics.artificial_viscosity && !self.physics.free_surface {
             return err("physics.artificial_viscosity", "acts in the free-surface region only (eq. 11): it needs physics.free_surface");
+        }
+        if self.numerics.wall_av != WallAv::Approach && !self.physics.artificial_viscosity {
+            return err("numerics.wall_av", "chooses what the artificial viscosity does at walls: it needs physics.artificial_viscosity");
         }
         Ok(())
     }

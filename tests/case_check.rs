@@ -71,6 +71,7 @@ fn impossible_values_are_rejected() {
         (GOOD.replace("interval = 0.1", "interval = 0.0"), "output.interval"),
         (GOOD.replace("walls = [\"left\", \"right\", \"bottom\"]", "walls = [\"left\", \"left\"]"), "domain.walls"),
         (GOOD.replace("\nviscosity = true", "\nheat = true\nviscosity = true"), "material.cp"),
+        (GOOD.replace("c0_factor = 10.0", "c0_factor = 10.0\nwall_av = \"normal\"").replace("artificial_viscosity = true", "artificial_viscosity = false"), "numerics.wall_av"),
     ];
     for (text, key) in cases {
         let e = err_of(&text);

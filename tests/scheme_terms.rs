@@ -516,7 +516,7 @@ mod artificial_viscosity {
 
     fn setup() -> (Kernel, ArtificialViscosity) {
         let k = Kernel::new(0.02);
-        (k, ArtificialViscosity { base: ALPHA * C0 * k.h * RHO0, eta2: k.eta2() })
+        (k, ArtificialViscosity { base: ALPHA * C0 * k.h * RHO0, eta2: k.eta2(), normal: false })
     }
 
     /// A fluid pair: the formula of eqs. 10–11 where i or j is in F_s and zero where neither is;
@@ -553,36 +553,117 @@ mod artificial_viscosity {
         }
     }
 
-    /// A ghost pair: only a particle of F_s approaching the wall (against the wall's own
-    /// velocity) is braked, by the fluid pair's formula, and the ghost's load is the reaction
-    /// −m_i a_i; a receding particle, or one outside F_s, gets nothing and leaves no load.
+    /// A ghost pair: only a particle of F_s approaching the wall (its velocity against the wall's
+    /// own) is braked, by the fluid pair's formula, and the ghost's load is the reaction −m_i a_i;
+    /// a receding particle, or one outside F_s, gets nothing and leaves no load. `approach` takes
+    /// the whole relative velocity, so it also brakes a particle sliding along the wall (it
+    /// approaches the ghost ahead of it); `normal` takes its wall-normal part alone, and leaves
+    /// the sliding particle alone.
     #[test]
     fn ghost_pairs_act_on_approach_only_and_load_the_wall() {
-        let (k, av) = setup();
+        let k = Kernel::new(0.02);
         let r = [0.004, 0.011]; // the particle above the ghost
-        let ghost = GhostSide { u: [0.1, 0.0], p: 0.0, vol: 4.0e-4, rho: 1000.0, u_visc: [0.0; 2] };
+        let n = [0.0, 1.0]; // the floor's normal, into the fluid
+        let ghost = GhostSide { u: [0.1, 0.0], p: 0.0, vol: 4.0e-4, rho: 1000.0, u_visc: [0.0; 2], n: [0.0, 1.0] };
         let pair = Pair::new(&k, k.eta2(), r[0], r[1], r[0] * r[0] + r[1] * r[1]);
-        for (u, fs) in [([0.2, -0.5], true), ([0.2, 0.5], true), ([0.2, -0.5], false)] {
-            let i = particle(0, 1001.0, u, 0.4, fs);
-            let (mut s, mut load) = (Sums::default(), Load::default());
-            av.ghost(&i, &av.own(&i), 0, &ghost, &pair, &mut s, &mut load);
-            let a = [s.rates.ax, s.rates.ay];
-            let approaching = (ghost.u[0] - u[0]) * r[0] + (ghost.u[1] - u[1]) * r[1] > 0.0;
-            if fs && approaching {
-                let j = particle(1, ghost.rho, ghost.u, ghost.vol * ghost.rho, false);
-                let want = formula(&k, &i, &j, r);
-                for c in 0..2 {
-                    assert!((a[c] - want[c]).abs() <= 1e-12 * want[c].abs(), "a {a:?} against {want:?}");
+        for normal in [false, true] {
+            let av = ArtificialViscosity { base: ALPHA * C0 * k.h * RHO0, eta2: k.eta2(), normal };
+            // approaching with a tangential slip; receding; sliding towards the ghost; approaching
+            // outside F_s
+            for (u, fs) in [([0.2, -0.5], true), ([0.2, 0.5], true), ([-0.7, 0.0], true), ([0.2, -0.5], false)] {
+                let i = particle(0, 1001.0, u, 0.4, fs);
+                let (mut s, mut load) = (Sums::default(), Load::default());
+                av.ghost(&i, &av.own(&i), 0, &ghost, &pair, &mut s, &mut load);
+                let a = [s.rates.ax, s.rates.ay];
+                // the velocity j is taken to move with
+                let uj = if normal {
+                    let w = ((ghost.u[0] - u[0]) * n[0] + (ghost.u[1] - u[1]) * n[1]).max(0.0);
+                    [u[0] + w * n[0], u[1] + w * n[1]]
+                } else {
+                    ghost.u
+                };
+                let approaching = (uj[0] - u[0]) * r[0] + (uj[1] - u[1]) * r[1] > 0.0;
+                if u == [-0.7, 0.0] {
+                    assert_eq!(approaching, !normal, "the sliding particle");
                 }
-                // braked: the relative normal velocity loses
-                assert!((a[0] - 0.0) * r[0] + a[1] * r[1] > 0.0, "not pushed off the wall: {a:?}");
-                assert_eq!([load.fx_viscous, load.fy_viscous], [-i.mass * a[0], -i.mass * a[1]]);
-            } else {
-                assert_eq!(a, [0.0; 2], "u = {u:?}, in F_s: {fs}");
-                assert_eq!(load, Load::default());
+                if fs && approaching {
+                    let j = particle(1, ghost.rho, uj, ghost.vol * ghost.rho, false);
+                    let want = formula(&k, &i, &j, r);
+                    for c in 0..2 {
+                        assert!((a[c] - want[c]).abs() <= 1e-12 * want[c].abs(), "a {a:?} against {want:?} (normal: {normal})");
+                    }
+                    // braked: the relative velocity along r loses
+                    assert!((a[0] * r[0] + a[1] * r[1]) * ((uj[0] - u[0]) * r[0] + (uj[1] - u[1]) * r[1]) > 0.0, "not braked: {a:?}");
+                    assert_eq!([load.fx_viscous, load.fy_viscous], [-i.mass * a[0], -i.mass * a[1]]);
+                } else {
+                    assert_eq!(a, [0.0; 2], "u = {u:?}, in F_s: {fs}, normal: {normal}");
+                    assert_eq!(load, Load::default());
+                }
             }
         }
     }
+}
+
+/// A layer of water four spacings deep sliding at 1 m/s over a free-slip floor, periodic along
+/// it, without gravity or viscosity: every particle is in F_s and the exact answer is the
+/// uniform slide. With `numerics.wall_av = "normal"` the artificial viscosity against the floor
+/// acts on the normal approach alone and the mean velocity stays 1 m/s; with `"approach"` (the
+/// whole velocity against the wall's: a sliding particle approaches the ghosts ahead of it) it
+/// brakes the layer like a wall friction of the order of AV's viscosity α c0 h/8: 12% of the
+/// speed by t = 0.1 s.
+#[test]
+fn wall_artificial_viscosity_on_the_normal_part_leaves_a_sliding_layer_alone() {
+    let run = |wall_av: &str| {
+        let text = format!(
+            r#"
+[case]
+name = "sliding_layer"
+[domain]
+width = 0.4
+height = 0.2
+walls = ["bottom"]
+periodic = ["x"]
+wall_condition = "free_slip"
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.4, 0.04]
+velocity = [1.0, 0.0]
+[material]
+rho0 = 1000.0
+nu = 1.0e-6
+gravity = [0.0, 0.0]
+[numerics]
+dx = 0.01
+h_over_dx = 2.0
+c0 = 20.0
+wall_av = "{wall_av}"
+[physics]
+viscosity = false
+artificial_viscosity = true
+shifting = false
+delta_sph = false
+free_surface = true
+[output]
+t_end = 0.1
+interval = 0.1
+"#
+        );
+        let mut s = Scene::new(&Case::parse(&text).unwrap()).unwrap();
+        let mut sc = Scheme::new(&s);
+        let mut it = thermosph::integrator::Integrator::default();
+        while s.t < 0.1 {
+            let dt = it.prepare(&mut s, &mut sc).unwrap();
+            it.step(&mut s, &mut sc, dt).unwrap();
+        }
+        let f = &s.fluid;
+        let n = f.len() as f64;
+        (f.vx.iter().sum::<f64>() / n, f.vy.iter().sum::<f64>() / n)
+    };
+    let (normal, approach) = (run("normal"), run("approach"));
+    eprintln!("mean velocity at t = 0.1 s: normal {normal:?}, approach {approach:?} m/s");
+    assert!((normal.0 - 1.0).abs() < 1e-3, "the layer's slide changed: mean u = {}", normal.0);
+    assert!(normal.1.abs() < 1e-3, "the layer moved off the floor: mean v = {}", normal.1);
+    assert!(approach.0 < 0.95, "the whole-velocity form no longer brakes the slide: mean u = {}", approach.0);
 }
 
 /// Two blocks of water meeting head on at ±1 m/s without gravity or viscosity: the

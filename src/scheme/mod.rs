@@ -155,6 +155,8 @@ struct Coefficients {
     cp: f64,
     delta: f64,
     alpha: f64,
+    /// `numerics.wall_av = "normal"`: AV with a ghost on the wall-normal velocity only.
+    normal_wall_av: bool,
     /// 1/W(Δx) of eq. 12.
     inv_w_dx: f64,
     /// 1/Γ0, tolerance and 1/τ of the volume relaxation (module `continuity`).
@@ -208,6 +210,7 @@ impl Scheme {
                 cp: c.material.cp.unwrap_or(0.0),
                 delta: c.numerics.delta,
                 alpha: c.numerics.alpha,
+                normal_wall_av: c.numerics.wall_av == crate::case::WallAv::Normal,
                 inv_w_dx: 1.0 / scene.kernel.w(scene.dx),
                 inv_gamma0: 1.0 / scene.kernel.lattice_sum(scene.dx),
                 volume_tolerance: c.numerics.volume_tolerance,
@@ -414,7 +417,7 @@ impl Scheme {
         });
         self.wall_side.resize(w.len(), GhostSide::default());
         self.wall_side.par_iter_mut().enumerate().for_each(|(j, o)| {
-            *o = GhostSide { u: [w.vx[j], w.vy[j]], p: w.p[j], vol: wvol[j], rho: w.rho[j], u_visc: [wl.visc_vx[j], wl.visc_vy[j]] };
+            *o = GhostSide { u: [w.vx[j], w.vy[j]], p: w.p[j], vol: wvol[j], rho: w.rho[j], u_visc: [wl.visc_vx[j], wl.visc_vy[j]], n: [wl.nx[j] as f32, wl.ny[j] as f32] };
         });
         if let Some(ft) = f.temperature.as_deref() {
             let d = wl.wall_temperature.as_deref();
@@ -451,7 +454,7 @@ impl Scheme {
         let pressure = momentum::PressureGradient;
         let diffusion = continuity::DensityDiffusion { coef: self.coef.delta * k.h * s.eos.c0, grad_rho: &self.grad_rho };
         let viscosity = momentum::Viscosity { mu: self.coef.mu };
-        let av = momentum::ArtificialViscosity { base: self.coef.alpha * s.eos.c0 * k.h * s.eos.rho0, eta2: k.eta2() };
+        let av = momentum::ArtificialViscosity { base: self.coef.alpha * s.eos.c0 * k.h * s.eos.rho0, eta2: k.eta2(), normal: self.coef.normal_wall_av };
         let conduction =
             energy::Conduction::<false> { k_over_cp: self.coef.conductivity_over_cp, cp: self.coef.cp, fluid: &self.fluid_heat, wall: &self.wall_heat, spacing: s.walls.spacing, geo: &self.geo };
         let shifting = shifting::ShiftingSum { inv_w_dx: self.coef.inv_w_dx, fluid_mass: &f.mass, ghost_mass: &w.mass };

@@ -85,13 +85,17 @@ impl PairTerm for Viscosity {
 }
 
 /// The artificial viscosity of eqs. 10–11 (`base` = α c0 h ρ0): on pairs with a particle in the
-/// free-surface region F_s; with a ghost, only where i is in F_s and approaches the wall
-/// (`(u_w − u_i)·r_iw > 0`, against the wall's own velocity as continuity): a receding pair
-/// would pull i back in. Its reaction counts with the viscous load.
+/// free-surface region F_s; with a ghost, only where i is in F_s and approaches the wall,
+/// against the wall's own velocity (as continuity): a receding pair would pull i back in. With
+/// `normal` (`numerics.wall_av = "normal"`) a ghost pair takes the wall-normal part of the
+/// relative velocity alone, `du = ((u_w − u_i)·n) n` with `(u_w − u_i)·n > 0`; otherwise the
+/// whole of it, whose tangential part brakes a particle sliding along the wall like a wall
+/// friction of the order of AV's viscosity α c0 h/8. Its reaction counts with the viscous load.
 #[derive(Clone, Copy, Debug)]
 pub struct ArtificialViscosity {
     pub base: f64,
     pub eta2: f64,
+    pub normal: bool,
 }
 
 impl PairTerm for ArtificialViscosity {
@@ -112,7 +116,12 @@ impl PairTerm for ArtificialViscosity {
     }
     #[inline(always)]
     fn ghost(&self, i: &Particle, coef: &f64, _j: usize, nj: &GhostSide, p: &Pair, s: &mut Sums, load: &mut Load) {
-        let du = [nj.u[0] - i.u[0], nj.u[1] - i.u[1]];
+        let mut du = [nj.u[0] - i.u[0], nj.u[1] - i.u[1]];
+        if self.normal {
+            let n = [nj.n[0] as f64, nj.n[1] as f64];
+            let w = (du[0] * n[0] + du[1] * n[1]).max(0.0);
+            du = [w * n[0], w * n[1]];
+        }
         if i.fs && du[0] * p.dx + du[1] * p.dy > 0.0 {
             let a = artificial_viscosity_pair(*coef, du, p.gf, p.dx, p.dy, p.r2, self.eta2, nj.vol);
             s.rates.ax += a[0];

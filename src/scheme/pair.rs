@@ -60,7 +60,9 @@ pub struct FluidSide {
 }
 
 /// What pass 2 reads of a ghost j: its own velocity `u` (continuity, AV), the velocity the
-/// viscous term sees `u_visc` (no-slip or free-slip, module `walls`), pressure, volume m/ρ and ρ.
+/// viscous term sees `u_visc` (no-slip or free-slip, module `walls`), pressure, volume m/ρ and ρ,
+/// and the unit normal `n` of the wall surface nearest it, into the fluid (AV's wall-normal
+/// part; f32 keeps the struct one cache line).
 #[derive(Clone, Copy, Debug, Default)]
 #[repr(C, align(64))]
 pub struct GhostSide {
@@ -69,6 +71,7 @@ pub struct GhostSide {
     pub vol: f64,
     pub rho: f64,
     pub u_visc: [f64; 2],
+    pub n: [f32; 2],
 }
 
 /// Pass-2 results per fluid particle.
