@@ -10,6 +10,16 @@ use thermosph::random::Lcg;
 use thermosph::scene::Scene;
 use thermosph::scheme::{shifting, Scheme};
 
+/// Steps a scene with the solver's integrator and scheme until t reaches `t_end`.
+fn advance(s: &mut Scene, t_end: f64) {
+    let mut sc = Scheme::new(s);
+    let mut it = thermosph::integrator::Integrator::default();
+    while s.t < t_end {
+        let dt = it.prepare(s, &mut sc).unwrap();
+        it.step(s, &mut sc, dt).unwrap();
+    }
+}
+
 /// A block of fluid at rest, without gravity, with the given physics switches.
 fn block(periodic: bool, physics: &str) -> Scene {
     block_h(periodic, physics, 2.0)
@@ -649,12 +659,7 @@ interval = 0.1
 "#
         );
         let mut s = Scene::new(&Case::parse(&text).unwrap()).unwrap();
-        let mut sc = Scheme::new(&s);
-        let mut it = thermosph::integrator::Integrator::default();
-        while s.t < 0.1 {
-            let dt = it.prepare(&mut s, &mut sc).unwrap();
-            it.step(&mut s, &mut sc, dt).unwrap();
-        }
+        advance(&mut s, 0.1);
         let f = &s.fluid;
         let n = f.len() as f64;
         (f.vx.iter().sum::<f64>() / n, f.vy.iter().sum::<f64>() / n)
@@ -711,17 +716,12 @@ interval = 0.1
             av = alpha > 0.0
         );
         let mut s = Scene::new(&Case::parse(&text).unwrap()).unwrap();
-        let mut sc = Scheme::new(&s);
-        let mut it = thermosph::integrator::Integrator::default();
         let energy = |s: &Scene| {
             let t = thermosph::diagnostics::totals(s);
             t.kinetic_energy + t.elastic_energy
         };
         let e0 = energy(&s);
-        while s.t < 0.1 {
-            let dt = it.prepare(&mut s, &mut sc).unwrap();
-            it.step(&mut s, &mut sc, dt).unwrap();
-        }
+        advance(&mut s, 0.1);
         (energy(&s) - e0) / e0
     };
     let (off, on, twice) = (run(0.0), run(0.03), run(0.06));
