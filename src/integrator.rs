@@ -30,7 +30,7 @@
 //! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ` (the diffusive two halved with Verlet).
 
 use crate::case::{DtLimits, ShiftedTemperature, TimeIntegration};
-use crate::scene::{nearest_wall, Scene};
+use crate::scene::{surfaces, Scene};
 use crate::scheme::{shifting, Scheme, Stage};
 use rayon::prelude::*;
 
@@ -278,20 +278,14 @@ impl Integrator {
         let fs_on = sc.terms.free_surface;
         let guard = shifting::WALL_GUARD * s.dx;
         let (dom, bodies) = (&s.case.domain, &s.bodies);
-        // the shift and, within the guard's reach, the normal of the wall it was guarded from
-        let guarded = |i: usize, x: f64, y: f64| {
+        // the inward normals of the walls within the guard's reach
+        let near = |x: f64, y: f64| surfaces(dom, bodies, [x, y]).filter(move |s| s.0 < guard).map(|s| s.1);
+        let displacement = |i: usize, x: f64, y: f64| {
             let g = &geo[i];
             let isolated = g.gamma < shifting::ISOLATED_KERNEL_SUM;
             let d = shifting::displacement(rates[i].shift, scale, fs_on && fsr[i], isolated, g.normal);
-            match nearest_wall(dom, bodies, [x, y]) {
-                Some((dist, n)) if dist < guard => {
-                    let d = if sc.hold_contact_line && fsr[i] { shifting::guard_wall_at_surface(d, n) } else { shifting::guard_wall(d, n) };
-                    (d, Some(n))
-                }
-                _ => (d, None),
-            }
+            shifting::guard_walls(d, near(x, y), sc.hold_contact_line && fsr[i])
         };
-        let displacement = |i: usize, x: f64, y: f64| guarded(i, x, y).0;
         let f = &mut s.fluid;
         let g_ref = sc.isotherm_gradient;
         let kind = &f.kind;
@@ -307,8 +301,7 @@ impl Integrator {
                 }
             }),
             (Some(_), Some(ShiftedTemperature::Isothermal)) => f.x.par_iter_mut().zip(f.y.par_iter_mut()).enumerate().for_each(|(i, (x, y))| {
-                let (d, wall) = guarded(i, *x, *y);
-                let d = shifting::along_isotherms(d, rates[i].grad_t, g_ref, wall);
+                let d = shifting::along_isotherms(displacement(i, *x, *y), rates[i].grad_t, g_ref, near(*x, *y));
                 *x += d[0];
                 *y += d[1];
             }),
@@ -322,7 +315,8 @@ impl Integrator {
 }
 
 /// Impermeability guard (our choice): a fluid particle whose centre lies behind a wall or body
-/// surface loses the part of its velocity that points further in. Returns how many particles
+/// surface loses the part of its velocity that points further in (behind two, as in a corner,
+/// into either). Returns how many particles
 /// it corrected and the deepest fluid particle behind a surface (index, depth; depth 0 if
 /// none), so that the penetration is known at every step. The ghost pressure of eq. 13 cannot carry a
 /// film one or two particles thick (the half support of ghosts below a particle with p ≈ 0
@@ -346,19 +340,18 @@ pub fn impermeable(s: &mut Scene) -> (u64, (usize, f64)) {
             if kind[i] != fluid {
                 return (0, (i, 0.0));
             }
-            match nearest_wall(dom, bodies, [*x, *y]) {
-                Some((dist, n)) if dist < 0.0 => {
-                    let un = *vx * n[0] + *vy * n[1];
-                    if un < 0.0 {
-                        *vx -= un * n[0];
-                        *vy -= un * n[1];
-                        (1, (i, -dist))
-                    } else {
-                        (0, (i, -dist))
-                    }
+            // every surface it lies behind (in a corner, both walls), the deepest reported
+            let (mut hit, mut depth) = (0, 0.0f64);
+            for (dist, n) in surfaces(dom, bodies, [*x, *y]).filter(|s| s.0 < 0.0) {
+                depth = depth.max(-dist);
+                let un = *vx * n[0] + *vy * n[1];
+                if un < 0.0 {
+                    *vx -= un * n[0];
+                    *vy -= un * n[1];
+                    hit = 1;
                 }
-                _ => (0, (i, 0.0)),
             }
+            (hit, (i, depth))
         })
         .reduce(|| (0, (0, 0.0)), |a, b| (a.0 + b.0, crate::diagnostics::first_max(a.1, b.1)))
 }

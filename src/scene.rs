@@ -172,25 +172,20 @@ impl Walls {
     }
 }
 
-/// The nearest tank wall or body surface to `p`: (signed distance, positive on the fluid side;
-/// unit normal pointing into the fluid), or None without walls and bodies.
+/// Every tank wall and body surface seen from `p`: (signed distance, positive on the fluid
+/// side; unit normal pointing into the fluid).
+pub fn surfaces<'a>(d: &'a crate::case::Domain, bodies: &'a [BodyShape], p: [f64; 2]) -> impl Iterator<Item = (f64, [f64; 2])> + Clone + 'a {
+    let walls = d.walls.iter().map(move |&side| match side {
+        Side::Left => (p[0], [1.0, 0.0]),
+        Side::Right => (d.width - p[0], [-1.0, 0.0]),
+        Side::Bottom => (p[1], [0.0, 1.0]),
+        Side::Top => (d.height - p[1], [0.0, -1.0]),
+    });
+    walls.chain(bodies.iter().map(move |b| (b.signed_distance(p), b.normal(p))))
+}
+
+/// The nearest tank wall or body surface to `p` (`surfaces`; the first of equal distances), or
+/// None without walls and bodies.
 pub fn nearest_wall(d: &crate::case::Domain, bodies: &[BodyShape], p: [f64; 2]) -> Option<(f64, [f64; 2])> {
-    let mut best: Option<(f64, [f64; 2])> = None;
-    let mut take = |dist: f64, n: [f64; 2]| {
-        if best.is_none_or(|b| dist < b.0) {
-            best = Some((dist, n));
-        }
-    };
-    for &side in &d.walls {
-        match side {
-            Side::Left => take(p[0], [1.0, 0.0]),
-            Side::Right => take(d.width - p[0], [-1.0, 0.0]),
-            Side::Bottom => take(p[1], [0.0, 1.0]),
-            Side::Top => take(d.height - p[1], [0.0, -1.0]),
-        }
-    }
-    for b in bodies {
-        take(b.signed_distance(p), b.normal(p));
-    }
-    best
+    surfaces(d, bodies, p).fold(None, |best: Option<(f64, [f64; 2])>, s| if best.is_none_or(|b| s.0 < b.0) { Some(s) } else { best })
 }

@@ -221,6 +221,27 @@ fn shifting_wall_guard_removes_only_the_inward_part() {
     assert!((d[0] * -s + d[1] * -s).abs() < 1e-15 && (d[0] - 0.5).abs() < 1e-15);
 }
 
+/// In a corner the guard acts against both walls (`guard_walls`): into both, no shift; into one,
+/// the part along it stays; in F_s (`hold`) a shift into either goes whole. Where two walls
+/// meet at an acute angle, a shift guarded against one and then the other may point into the
+/// first again: it goes.
+#[test]
+fn shifting_wall_guard_in_a_corner_acts_against_both_walls() {
+    use thermosph::scheme::shifting::guard_walls;
+    let corner = [[0.0, 1.0], [1.0, 0.0]]; // floor and left wall
+    assert_eq!(guard_walls([-0.3, -0.2], corner.into_iter(), false), [0.0, 0.0]);
+    assert_eq!(guard_walls([-0.3, 0.2], corner.into_iter(), false), [0.0, 0.2]);
+    assert_eq!(guard_walls([0.3, 0.2], corner.into_iter(), false), [0.3, 0.2]);
+    assert_eq!(guard_walls([-0.3, 0.2], corner.into_iter(), true), [0.0, 0.0]);
+    assert_eq!(guard_walls([0.3, 0.2], corner.into_iter(), true), [0.3, 0.2]);
+    // no wall within reach: the shift stays
+    assert_eq!(guard_walls([-0.3, -0.2], std::iter::empty(), false), [-0.3, -0.2]);
+    // a floor and a wall leaning over it at 53° (normal (−0.8, −0.6)): (1, 0.1) into the
+    // second, guarded against it, points into the floor
+    let wedge = [[0.0, 1.0], [-0.8, -0.6]];
+    assert_eq!(guard_walls([1.0, 0.1], wedge.into_iter(), false), [0.0, 0.0]);
+}
+
 /// In F_s the guard drops a shift into the wall whole: the shift is tangent to the surface, and
 /// its part along the wall would move the particle off the surface.
 #[test]
@@ -477,15 +498,18 @@ fn isothermal_shift_keeps_the_push_off_a_wall() {
     let d = [0.3, 0.5];
     let grad = [0.0, 100.0];
     let close = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs() < 1e-15 && (a[1] - b[1]).abs() < 1e-15;
-    assert!(close(shifting::along_isotherms(d, grad, 0.0, None), [0.3, 0.0]));
+    assert!(close(shifting::along_isotherms(d, grad, 0.0, std::iter::empty()), [0.3, 0.0]));
     // g = |∇T|: half the component along ∇T goes
-    assert!(close(shifting::along_isotherms(d, grad, 100.0, None), [0.3, 0.25]));
+    assert!(close(shifting::along_isotherms(d, grad, 100.0, std::iter::empty()), [0.3, 0.25]));
     // a wall below (normal +y, along ∇T): the push off it stays
-    assert!(close(shifting::along_isotherms(d, grad, 0.0, Some([0.0, 1.0])), d));
+    assert!(close(shifting::along_isotherms(d, grad, 0.0, std::iter::once([0.0, 1.0])), d));
     // a wall to the left (normal +x, across ∇T): the component along ∇T still goes
-    assert!(close(shifting::along_isotherms(d, grad, 0.0, Some([1.0, 0.0])), [0.3, 0.0]));
+    assert!(close(shifting::along_isotherms(d, grad, 0.0, std::iter::once([1.0, 0.0])), [0.3, 0.0]));
     // no gradient, no change
-    assert!(close(shifting::along_isotherms(d, [0.0, 0.0], 1.0, None), d));
+    assert!(close(shifting::along_isotherms(d, [0.0, 0.0], 1.0, std::iter::empty()), d));
+    // in the corner of the floor and a right wall (normal −x) both pushes off stay
+    let walls = [[0.0, 1.0], [-1.0, 0.0]];
+    assert!(close(shifting::along_isotherms([-0.3, 0.5], grad, 0.0, walls.into_iter()), [-0.3, 0.5]));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -755,3 +755,86 @@ fn the_step_records_where_the_deepest_particle_was() {
     assert!((-dist - integ.max_penetration).abs() < 1e-14, "({}, {}) lies {} behind, recorded {}", at.x, at.y, -dist, integ.max_penetration);
     assert!((integ.max_penetration - 0.01).abs() < 1e-3 && (at.x - c[0]).abs() < 1e-3, "{at:?}");
 }
+
+/// A closed 0.2 m square tank filled with water at rest, no gravity, shifting on (its wall
+/// guard reaches one spacing); Δx = 0.01, h = 2Δx.
+fn corner_tank() -> Scene {
+    let text = r#"
+[case]
+name = "corner"
+
+[domain]
+width = 0.2
+height = 0.2
+walls = ["left", "right", "bottom", "top"]
+
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.2, 0.2]
+
+[material]
+rho0 = 1000.0
+nu = 1.0e-6
+gravity = [0.0, 0.0]
+
+[numerics]
+dx = 0.01
+h_over_dx = 2.0
+u_ref = 1.0
+c0_factor = 10.0
+
+[physics]
+shifting = true
+
+[output]
+t_end = 0.0
+interval = 0.1
+"#;
+    Scene::new(&Case::parse(text).unwrap()).unwrap()
+}
+
+/// The shifting wall guard in a corner (`shifting::guard_walls`, within one spacing of two
+/// walls): the particle in the bottom-left corner, drawn out of it to (0.85Δx, 0.85Δx), is
+/// shifted back towards the corner, along the diagonal, yet moves towards neither wall in a
+/// step (at rest, with the flow's speed set by one particle far off). Guarded against the
+/// nearest wall alone, the left, it moved down by the shift's whole vertical part: in the
+/// bottom-right corner of `heat_strip_surge` at Δx = 0.0025 that walked particles 1.3Δx into
+/// the corner.
+#[test]
+fn shifting_in_a_corner_moves_a_particle_towards_neither_wall() {
+    let mut s = corner_tank();
+    let dx = s.dx;
+    let corner = (0..s.fluid.len()).find(|&i| s.fluid.x[i] < dx && s.fluid.y[i] < dx).unwrap();
+    let far = (0..s.fluid.len()).find(|&i| (s.fluid.x[i] - 0.105).abs() < 1e-9 && (s.fluid.y[i] - 0.105).abs() < 1e-9).unwrap();
+    s.fluid.x[corner] = 0.85 * dx;
+    s.fluid.y[corner] = 0.85 * dx;
+    s.fluid.vx[far] = 1.0;
+    let mut sc = thermosph::scheme::Scheme::new(&s);
+    let mut integ = thermosph::integrator::Integrator::default();
+    let dt = integ.prepare(&mut s, &mut sc).unwrap();
+    integ.step(&mut s, &mut sc, dt).unwrap();
+    // the step's shift sum (of its last evaluation) points into the corner, along the diagonal
+    let r = sc.rates[corner].shift;
+    assert!(r[0] > 0.0 && r[1] > 0.0 && (r[0] - r[1]).abs() < 1e-6 * r[0].abs(), "shift sum {r:?} (δr ∝ −sum)");
+    let moved = [s.fluid.x[corner] / dx - 0.85, s.fluid.y[corner] / dx - 0.85];
+    eprintln!("corner particle moved by ({:.3e}, {:.3e}) Δx", moved[0], moved[1]);
+    // its own speed moves it by dt²·a, below 10⁻⁶Δx here; guarded against the left wall
+    // alone, the shift moved it 0.074Δx down
+    assert!(moved[0] > -1e-6 && moved[1] > -1e-6, "moved towards a wall by ({:.3e}, {:.3e}) Δx", moved[0], moved[1]);
+}
+
+/// The impermeability guard behind two walls at once (a corner): a particle behind both, moving
+/// into the corner, loses both inward parts; the depth reported is the deeper of the two.
+#[test]
+fn impermeability_guard_in_a_corner_removes_the_velocity_into_both_walls() {
+    let mut s = corner_tank();
+    let dx = s.dx;
+    s.fluid.x[0] = 0.2 + 0.1 * dx;
+    s.fluid.y[0] = -0.2 * dx;
+    s.fluid.vx[0] = 0.5;
+    s.fluid.vy[0] = -0.3;
+    let (n, (deepest, depth)) = thermosph::integrator::impermeable(&mut s);
+    assert_eq!((n, deepest), (1, 0));
+    assert!((depth - 0.2 * dx).abs() < 1e-15, "depth {depth}");
+    assert_eq!([s.fluid.vx[0], s.fluid.vy[0]], [0.0, 0.0]);
+}

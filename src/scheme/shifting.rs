@@ -122,22 +122,23 @@ pub const ISOTHERM_SPAN: f64 = 1e-3;
 /// no bound crossed); the particles are still regularised along the isotherms, and fully where
 /// the temperature varies by less than a thousandth of the span over h. The free surface's
 /// treatment is the same idea for its normal (Lind et al. 2012). Within the wall guard's reach
-/// (`wall` = the wall's inward normal) the shift's normal part is kept as `d` had it (after the
-/// guard: away from the wall or none): without that push off the walls particles entered the
-/// heated dam breaks' bodies and floor (docs/method.md, "Shifting").
+/// (`walls` = the inward normals of the walls there, `guard_walls`) the shift's normal part is
+/// kept as `d` had it (after the guard: away from the wall or none), and the result guarded
+/// again: without that push off the walls particles entered the heated dam breaks' bodies and
+/// floor (docs/method.md, "Shifting").
 #[inline(always)]
-pub fn along_isotherms(d: [f64; 2], grad: [f64; 2], g_ref: f64, wall: Option<[f64; 2]>) -> [f64; 2] {
+pub fn along_isotherms<I: Iterator<Item = [f64; 2]> + Clone>(d: [f64; 2], grad: [f64; 2], g_ref: f64, walls: I) -> [f64; 2] {
     let g2 = grad[0] * grad[0] + grad[1] * grad[1];
     if g2 == 0.0 {
         return d;
     }
     let c = (d[0] * grad[0] + d[1] * grad[1]) / (g2 + g_ref * g_ref);
     let mut out = [d[0] - c * grad[0], d[1] - c * grad[1]];
-    if let Some(n) = wall {
+    for n in walls.clone() {
         let dn = (d[0] - out[0]) * n[0] + (d[1] - out[1]) * n[1];
         out = [out[0] + dn * n[0], out[1] + dn * n[1]];
     }
-    out
+    guard_walls(out, walls, false)
 }
 
 /// The shift `d` without its component into the wall of inward normal `n` (towards the fluid).
@@ -164,6 +165,27 @@ pub fn guard_wall_at_surface(d: [f64; 2], n: [f64; 2]) -> [f64; 2] {
         [0.0, 0.0]
     } else {
         d
+    }
+}
+
+/// The wall guard against every wall within its reach (inward normals `walls`; in a corner,
+/// both): `guard_wall` against each in turn, or with `hold` (a particle in F_s,
+/// `guard_wall_at_surface`) the shift dropped if it points into any. Guarding against one wall
+/// alone, the nearest, left the other's inward part: in the bottom-right corner of
+/// `heat_strip_surge` at Δx = 0.0025 with `wall_av = "normal"` it walked particles 1.3Δx into
+/// the corner, 0.01–0.04Δx a step against their own velocity's 10⁻⁴Δx (docs/method.md,
+/// "Shifting"). Should the walls meet at an acute angle, a shift still pointing into one of
+/// them after the turns is dropped.
+#[inline(always)]
+pub fn guard_walls<I: Iterator<Item = [f64; 2]> + Clone>(d: [f64; 2], walls: I, hold: bool) -> [f64; 2] {
+    let mut out = d;
+    for n in walls.clone() {
+        out = if hold { guard_wall_at_surface(out, n) } else { guard_wall(out, n) };
+    }
+    if walls.into_iter().any(|n| out[0] * n[0] + out[1] * n[1] < 0.0) {
+        [0.0, 0.0]
+    } else {
+        out
     }
 }
 
