@@ -227,7 +227,7 @@ fn shifting_wall_guard_removes_only_the_inward_part() {
 /// first again: it goes.
 #[test]
 fn shifting_wall_guard_in_a_corner_acts_against_both_walls() {
-    use thermosph::scheme::shifting::guard_walls;
+    use thermosph::scheme::shifting::{guard_wall, guard_walls};
     let corner = [[0.0, 1.0], [1.0, 0.0]]; // floor and left wall
     assert_eq!(guard_walls([-0.3, -0.2], corner.into_iter(), false), [0.0, 0.0]);
     assert_eq!(guard_walls([-0.3, 0.2], corner.into_iter(), false), [0.0, 0.2]);
@@ -240,6 +240,23 @@ fn shifting_wall_guard_in_a_corner_acts_against_both_walls() {
     // second, guarded against it, points into the floor
     let wedge = [[0.0, 1.0], [-0.8, -0.6]];
     assert_eq!(guard_walls([1.0, 0.1], wedge.into_iter(), false), [0.0, 0.0]);
+    // one curved surface (a body's normal, unit to round-off): the guard against it alone, never
+    // a shift dropped for the round-off its removal leaves
+    let mut kept = 0;
+    for k in 0..1000 {
+        let a = 0.00628 * k as f64;
+        let n = [a.cos(), a.sin()];
+        let d = [-0.3 * n[0] + 0.2 * n[1], -0.3 * n[1] - 0.2 * n[0]];
+        assert_eq!(guard_walls(d, std::iter::once(n), false), guard_wall(d, n), "angle {a}");
+        // and with a second wall it is not the round-off that drops it: the floor, when the
+        // guarded shift points up
+        let g = guard_wall(d, n);
+        if n[1] > 0.1 && g[1] > 1e-3 {
+            assert_eq!(guard_walls(d, [n, [0.0, 1.0]].into_iter(), false), g, "angle {a}");
+            kept += 1;
+        }
+    }
+    assert!(kept > 100, "{kept} shifts along a body and off a floor");
 }
 
 /// In F_s the guard drops a shift into the wall whole: the shift is tangent to the surface, and

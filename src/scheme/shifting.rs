@@ -178,11 +178,15 @@ pub fn guard_wall_at_surface(d: [f64; 2], n: [f64; 2]) -> [f64; 2] {
 /// them after the turns is dropped.
 #[inline(always)]
 pub fn guard_walls<I: Iterator<Item = [f64; 2]> + Clone>(d: [f64; 2], walls: I, hold: bool) -> [f64; 2] {
-    let mut out = d;
+    let (mut out, mut seen) = (d, 0);
     for n in walls.clone() {
         out = if hold { guard_wall_at_surface(out, n) } else { guard_wall(out, n) };
+        seen += 1;
     }
-    if walls.into_iter().any(|n| out[0] * n[0] + out[1] * n[1] < 0.0) {
+    // one wall: its own guard leaves nothing into it; of several, a part into one beyond the
+    // round-off of the turns (a normal's |n| = 1 to round-off) drops the shift
+    let tol = -1e-9 * out[0].hypot(out[1]);
+    if seen > 1 && walls.into_iter().any(|n| out[0] * n[0] + out[1] * n[1] < tol) {
         [0.0, 0.0]
     } else {
         out
