@@ -1,0 +1,46 @@
+"""The ensemble spread (analysis/ensemble.py): statistics of a metric over groups of runs and the
+difference of the groups' means against its standard error, on runs with known series."""
+import math
+import os
+
+import pytest
+
+import ensemble as E
+
+
+def _run(path, rise):
+    """A run whose mean water temperature rises linearly: 300 + rise · t* (t* = 2t)."""
+    os.makedirs(path)
+    with open(os.path.join(path, "series.csv"), "w") as fh:
+        fh.write("t,t_star,t_mean\n")
+        for k in range(11):
+            t = 0.1 * k
+            fh.write(f"{t},{2 * t},{300 + rise * 2 * t}\n")
+    return str(path)
+
+
+def test_group_statistics_and_the_difference_of_means(tmp_path):
+    a = [_run(tmp_path / f"a{k}", r) for k, r in enumerate([1.0, 2.0, 3.0])]
+    b = [_run(tmp_path / f"b{k}", r) for k, r in enumerate([2.0, 3.0, 4.0])]
+    r = E.ensemble("dam_break_cylinder", "t_mean", [1.0, 2.0], [["A"] + a, ["B"] + b])
+    sa, sb = r["groups"][0]["stats"]["1.0"], r["groups"][1]["stats"]["1.0"]
+    # at t* = 1 the rises are 1, 2, 3 and 2, 3, 4 K; at t* = 2 twice those
+    assert (sa["mean"], sa["std"], sa["min"], sa["max"], sa["n"]) == pytest.approx((2.0, 1.0, 1.0, 3.0, 3))
+    assert sb["mean"] == pytest.approx(3.0)
+    d = r["groups"][1]["against_first"]["1.0"]
+    assert d["difference"] == pytest.approx(1.0)
+    assert d["relative"] == pytest.approx(0.5)
+    assert d["t"] == pytest.approx(1.0 / math.sqrt(2.0 / 3.0))
+    assert r["groups"][1]["against_first"]["2.0"]["relative"] == pytest.approx(0.5)
+    md = E.markdown(r)
+    assert "+50.0% (+1.2)" in md and "100.0%" in md  # spread (3 − 1)/2 of group A
+
+
+def test_bad_arguments_are_named(tmp_path):
+    run = _run(tmp_path / "a", 1.0)
+    with pytest.raises(SystemExit, match="no metric 'nu'"):
+        E.ensemble("dam_break_cylinder", "nu", [1.0], [["A", run]])
+    with pytest.raises(SystemExit, match="unknown scene"):
+        E.ensemble("no_such_scene", "t_mean", [1.0], [["A", run]])
+    with pytest.raises(SystemExit, match="no run directory"):
+        E.ensemble("dam_break_cylinder", "t_mean", [1.0], [["A", str(tmp_path / "missing")]])
