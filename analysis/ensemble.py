@@ -9,7 +9,8 @@ Each group is a set of runs of one scheme (members made different by, e.g., `num
 its fourth digit). Per group and sample: the mean, the sample standard deviation s, min and
 max. Each later group against the first: the difference of the means, relative to the first
 group's mean, and that difference over its standard error √(s₁²/n₁ + s₂²/n₂) (Welch's t: a
-difference of a few standard errors or less is not resolved by the ensembles). The metric is
+difference of a few standard errors or less is not resolved by the ensembles; a group of one
+run, e.g. a committed single run, is given the first group's s). The metric is
 read as the studies read it (`study.SCENES`). Writes `ensemble.json` and `ensemble.md`.
 """
 from __future__ import annotations
@@ -39,7 +40,9 @@ def group_stats(values: List[float]) -> Dict[str, float]:
 def against(first: Dict[str, float], other: Dict[str, float]) -> Dict[str, float]:
     """The difference of two groups' means, relative to the first's, and over its standard error."""
     diff = other["mean"] - first["mean"]
-    se = math.sqrt(first["std"] ** 2 / first["n"] + other["std"] ** 2 / other["n"])
+    # a single run has no spread of its own: it is taken to have the first group's
+    s2 = other["std"] if other["n"] > 1 else first["std"]
+    se = math.sqrt(first["std"] ** 2 / first["n"] + s2 ** 2 / other["n"])
     return {"difference": diff, "relative": diff / first["mean"] if first["mean"] else math.nan,
             "t": diff / se if se > 0 else math.nan}
 
@@ -77,7 +80,7 @@ def markdown(r: dict) -> str:
         cells = []
         for a in r["at"]:
             s = g["stats"][str(a)]
-            cells.append(f"{s['mean']:.4g} ± {s['std']:.2g} ({s['min']:.4g}–{s['max']:.4g})")
+            cells.append(f"{s['mean']:.4g}" if s["n"] == 1 else f"{s['mean']:.4g} ± {s['std']:.2g} ({s['min']:.4g}–{s['max']:.4g})")
         lines.append(f"| {g['name']} | {len(g['runs'])} | " + " | ".join(cells) + " |")
     if len(r["groups"]) > 1:
         first = r["groups"][0]["name"]
@@ -89,7 +92,7 @@ def markdown(r: dict) -> str:
             lines.append(f"| {g['name']} | " + " | ".join(cells) + " |")
     lines += ["", "Spread of each group, (max − min)/mean:", ""]
     lines += [head.replace("| runs ", ""), "|" + "---|" * (1 + len(r["at"]))]
-    for g in r["groups"]:
+    for g in (g for g in r["groups"] if len(g["runs"]) > 1):
         cells = [f"{100 * (g['stats'][str(a)]['max'] - g['stats'][str(a)]['min']) / g['stats'][str(a)]['mean']:.1f}%"
                  for a in r["at"]]
         lines.append(f"| {g['name']} | " + " | ".join(cells) + " |")

@@ -32,6 +32,9 @@ def test_group_statistics_and_the_difference_of_means(tmp_path):
     assert d["relative"] == pytest.approx(0.5)
     assert d["t"] == pytest.approx(1.0 / math.sqrt(2.0 / 3.0))
     assert r["groups"][1]["against_first"]["2.0"]["relative"] == pytest.approx(0.5)
+    # a single run against the ensemble: its difference over the first group's spread
+    one = E.ensemble("dam_break_cylinder", "t_mean", [1.0], [["A"] + a, ["one", _run(tmp_path / "c", 4.0)]])
+    assert one["groups"][1]["against_first"]["1.0"]["t"] == pytest.approx(2.0 / math.sqrt(1.0 / 3.0 + 1.0))
     md = E.markdown(r)
     assert "+50.0% (+1.2)" in md and "100.0%" in md  # spread (3 − 1)/2 of group A
 
