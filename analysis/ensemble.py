@@ -28,6 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 if HERE not in sys.path:
     sys.path.insert(0, HERE)
 import study  # noqa: E402
+from common import relative_error  # noqa: E402
 
 
 def group_stats(values: List[float]) -> Dict[str, float]:
@@ -43,7 +44,7 @@ def against(first: Dict[str, float], other: Dict[str, float]) -> Dict[str, float
     # a single run has no spread of its own: it is taken to have the first group's
     s2 = other["std"] if other["n"] > 1 else first["std"]
     se = math.sqrt(first["std"] ** 2 / first["n"] + s2 ** 2 / other["n"])
-    return {"difference": diff, "relative": diff / first["mean"] if first["mean"] else math.nan,
+    return {"difference": diff, "relative": relative_error(other["mean"], first["mean"]),
             "t": diff / se if se > 0 else math.nan}
 
 
