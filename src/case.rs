@@ -307,7 +307,8 @@ pub struct Numerics {
     #[serde(default)]
     pub dt: Option<f64>,
     /// Time integration (module `integrator`): `midpoint` (two evaluations of the rates per
-    /// step) or `verlet` (velocity Verlet, kick–drift–kick: one evaluation per step).
+    /// step), `verlet` (velocity Verlet, kick–drift–kick: one evaluation per step) or
+    /// `position_verlet` (drift–kick–drift with ρ drifted as a position: two evaluations).
     #[serde(default, skip_serializing_if = "TimeIntegration::is_midpoint")]
     pub integrator: TimeIntegration,
 }
@@ -318,6 +319,7 @@ pub enum TimeIntegration {
     #[default]
     Midpoint,
     Verlet,
+    PositionVerlet,
 }
 
 impl TimeIntegration {
@@ -653,8 +655,8 @@ impl Case {
 
     /// The time-step limits (SPEC §1) of the case at smoothing length h and speed of sound c0, for the largest speed
     /// `u_max` and acceleration `a_max` (∞ where a term is absent). With `verlet` the diffusive
-    /// limits are halved: on a decaying mode (z = λ dt < 0) the midpoint rule is stable for
-    /// z ≥ −2, Verlet for z ≥ −1 (module `integrator`).
+    /// limits are halved: on a decaying mode (z = λ dt < 0) the midpoint rule (and
+    /// `position_verlet`) is stable for z ≥ −2, Verlet for z ≥ −1 (module `integrator`).
     pub fn limits(&self, h: f64, c0: f64, u_max: f64, a_max: f64) -> DtLimits {
         let m = &self.material;
         let kappa = match (m.conductivity, m.cp) {
@@ -663,7 +665,7 @@ impl Case {
         };
         let inf = f64::INFINITY;
         let diffusive = match self.numerics.integrator {
-            TimeIntegration::Midpoint => 0.125,
+            TimeIntegration::Midpoint | TimeIntegration::PositionVerlet => 0.125,
             TimeIntegration::Verlet => 0.0625,
         };
         DtLimits {
@@ -690,7 +692,7 @@ impl Case {
         let g = self.material.gravity[0].hypot(self.material.gravity[1]);
         let l = self.limits(self.h(), self.c0(), u, g);
         let (viscous, thermal) = match self.numerics.integrator {
-            TimeIntegration::Midpoint => ("viscous 0.125 h²/ν", "thermal 0.125 h²/κ"),
+            TimeIntegration::Midpoint | TimeIntegration::PositionVerlet => ("viscous 0.125 h²/ν", "thermal 0.125 h²/κ"),
             TimeIntegration::Verlet => ("viscous 0.0625 h²/ν (verlet)", "thermal 0.0625 h²/κ (verlet)"),
         };
         let named = [("acoustic cfl h/(c0 + U)", l.acoustic), (viscous, l.viscous), (thermal, l.thermal), ("force 0.25 √(h/|g|)", l.force)];
@@ -1084,6 +1086,9 @@ impl Case {
         }
         if !self.open_boundary.is_empty() && self.physics.free_surface {
             return err("physics.free_surface", "must be off with open boundaries (a channel has no free surface)");
+        }
+        if !self.open_boundary.is_empty() && self.numerics.integrator == TimeIntegration::PositionVerlet {
+            return err("numerics.integrator", "position_verlet does not take open boundaries (its buffers are not drifted); use midpoint or verlet");
         }
         Ok(())
     }

@@ -20,6 +20,19 @@
 //!   μ² − (1 + 3z/2)μ + z/2 = 0, of modulus ≤ 1 for −1 ≤ z ≤ 0 (the midpoint rule: −2 ≤ z ≤ 0),
 //!   so its viscous and thermal limits are half the midpoint rule's (`Case::limits`).
 //!
+//! - `position_verlet`: drift–kick–drift (Störmer–Verlet) with the density drifted as a
+//!   position, the split of SPHinXsys's acoustic step (Zhang, Rezavand & Hu 2020): x^{n+½} =
+//!   x^n + ½dt u^n, ρ^{n+½} = ρ^n + ½dt Dρ^n; the rates at x^{n+½}, ρ^{n+½} (u and T predicted
+//!   as u^n + ½dt a^n, T^n + ½dt Ṫ^n) give u^{n+1} = u^n + dt a, T^{n+1} = T^n + dt Ṫ;
+//!   x^{n+1} = x^{n+½} + ½dt u^{n+1};
+//!   the rates at x^{n+1}, u^{n+1} and ρ^{n+½} + ½dt Dρ^{n+½} (the first evaluation's) give
+//!   ρ^{n+1} = ρ^{n+½} + ½dt Dρ^{n+1}, and serve as the next step's start (so a fresh evaluation
+//!   there, after a reordering, gives them to O(dt²)). On ρ̇ = −ρ0∇·u, u̇ = −∇p/ρ0 a step multiplies a mode by a root of
+//!   μ² − (2 − ω²dt²)μ + 1 = 0: |μ| = 1 for ω dt ≤ 2 (the midpoint rule and Verlet amplify at
+//!   every ω dt). The terms that read u (viscosity, AV) and T take the midpoint rule, stable
+//!   for −2 ≤ z ≤ 0 on a decaying mode. Two evaluations per step;
+//!   pass 1 at the second (the first keeps it). No open boundaries (`Case::validate`).
+//!
 //! The midpoint rule reads pass 1 (L_i, ⟨∇ρ⟩ᴸ) of the step's start at the midpoint, an O(dt)
 //! lag in the δ-term; Verlet takes pass 1 at its one evaluation.
 //!
@@ -75,6 +88,11 @@ impl Integrator {
     pub fn prepare(&mut self, s: &mut Scene, sc: &mut Scheme) -> Result<f64, String> {
         match s.case.numerics.integrator {
             TimeIntegration::Midpoint => sc.evaluate(s, Stage::Start)?,
+            TimeIntegration::PositionVerlet => {
+                if !sc.lists.valid() {
+                    sc.evaluate(s, Stage::Whole)?;
+                }
+            }
             TimeIntegration::Verlet => {
                 let current = sc.lists.valid();
                 if s.open.is_some() {
@@ -112,6 +130,7 @@ impl Integrator {
         match s.case.numerics.integrator {
             TimeIntegration::Midpoint => self.midpoint(s, sc, dt)?,
             TimeIntegration::Verlet => self.verlet(s, sc, dt)?,
+            TimeIntegration::PositionVerlet => self.position_verlet(s, sc, dt)?,
         }
         self.finish_step(s, sc);
         Ok(())
@@ -214,6 +233,71 @@ impl Integrator {
             let th = &self.t0;
             t.par_iter_mut().enumerate().filter(|(i, _)| kind[*i] == fluid).for_each(|(i, t)| *t = th[i] + h * rates[i].dtemp);
         }
+        Ok(())
+    }
+
+    /// Drift–kick–drift with ρ drifted as a position (module doc); the saved arrays hold u^n,
+    /// T^n. No open boundaries, so every particle takes the rates.
+    fn position_verlet(&mut self, s: &mut Scene, sc: &mut Scheme, dt: f64) -> Result<(), String> {
+        let h = 0.5 * dt;
+        let eos = s.eos;
+        let f = &mut s.fluid;
+        for (dst, src) in [(&mut self.vx0, &f.vx), (&mut self.vy0, &f.vy)] {
+            dst.clear();
+            dst.extend_from_slice(src);
+        }
+        let rates = &sc.rates;
+        f.x.par_iter_mut().zip(f.y.par_iter_mut()).zip(f.vx.par_iter_mut().zip(f.vy.par_iter_mut())).zip(f.rho.par_iter_mut().zip(f.p.par_iter_mut())).enumerate().for_each(
+            |(i, (((x, y), (vx, vy)), (rho, p)))| {
+                let r = &rates[i];
+                *x += h * *vx;
+                *y += h * *vy;
+                // the terms that read u (viscosity, AV) at u^{n+½} predicted
+                *vx += h * r.ax;
+                *vy += h * r.ay;
+                *rho += h * r.drho;
+                *p = eos.pressure(*rho);
+            },
+        );
+        if let Some(t) = &mut f.temperature {
+            self.t0.clear();
+            self.t0.extend_from_slice(t);
+            t.par_iter_mut().enumerate().for_each(|(i, t)| *t += h * rates[i].dtemp);
+        }
+        s.t += h;
+        sc.evaluate(s, Stage::Midpoint)?;
+        // heat through each body over the step: the flows the kick of T applies
+        for (acc, l) in sc.heat_integral.iter_mut().zip(&sc.body_loads) {
+            *acc += dt * l.heat;
+        }
+        let f = &mut s.fluid;
+        let rates = &sc.rates;
+        let (vx0, vy0) = (&self.vx0, &self.vy0);
+        f.x.par_iter_mut().zip(f.y.par_iter_mut()).zip(f.vx.par_iter_mut().zip(f.vy.par_iter_mut())).enumerate().for_each(|(i, ((x, y), (vx, vy)))| {
+            *vx = vx0[i] + dt * rates[i].ax;
+            *vy = vy0[i] + dt * rates[i].ay;
+            *x += h * *vx;
+            *y += h * *vy;
+        });
+        if let Some(t) = &mut f.temperature {
+            let t0 = &self.t0;
+            t.par_iter_mut().enumerate().for_each(|(i, t)| *t = t0[i] + dt * rates[i].dtemp);
+        }
+        // ρ^{n+½} kept; the second evaluation at ρ^{n+1} predicted with the first's Dρ
+        self.rho0.clear();
+        self.rho0.extend_from_slice(&f.rho);
+        f.rho.par_iter_mut().zip(f.p.par_iter_mut()).enumerate().for_each(|(i, (rho, p))| {
+            *rho += h * rates[i].drho;
+            *p = eos.pressure(*rho);
+        });
+        s.t += h;
+        sc.evaluate(s, Stage::Whole)?;
+        let f = &mut s.fluid;
+        let (rates, rhoh) = (&sc.rates, &self.rho0);
+        f.rho.par_iter_mut().zip(f.p.par_iter_mut()).enumerate().for_each(|(i, (rho, p))| {
+            *rho = rhoh[i] + h * rates[i].drho;
+            *p = eos.pressure(*rho);
+        });
         Ok(())
     }
 

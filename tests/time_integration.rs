@@ -26,7 +26,7 @@ fn taylor_green_at(integrator: TimeIntegration, delta_sph: bool, dt: f64) -> [f6
 /// successive differences stay at 2–3·10⁻⁷, E = 0.177).
 #[test]
 fn both_rules_converge_at_second_order_in_dt() {
-    for (integ, delta) in [(TimeIntegration::Verlet, true), (TimeIntegration::Midpoint, false)] {
+    for (integ, delta) in [(TimeIntegration::Verlet, true), (TimeIntegration::PositionVerlet, true), (TimeIntegration::Midpoint, false)] {
         let e: Vec<[f64; 2]> = [0.001, 0.0005, 0.00025, 0.000125].iter().map(|&dt| taylor_green_at(integ, delta, dt)).collect();
         for (k, what) in ["kinetic", "elastic"].iter().enumerate() {
             let d: Vec<f64> = e.windows(2).map(|w| (w[0][k] - w[1][k]).abs()).collect();
@@ -37,29 +37,37 @@ fn both_rules_converge_at_second_order_in_dt() {
     }
 }
 
-/// The dam break at a/Δx = 20 with Verlet, stopped at a frame time and resumed: the resumed run
-/// evaluates the rates anew where the uninterrupted one does too (every reordering), so the two
-/// give the same series, bit for bit.
+/// The dam break at a/Δx = 20 with either Verlet, stopped at a frame time and resumed: the
+/// resumed run evaluates the rates anew where the uninterrupted one does too (every
+/// reordering), so the two give the same series, bit for bit.
 #[test]
 fn verlet_resumed_run_matches_uninterrupted_run() {
-    let mut full = shipped("dam_break");
-    full.numerics.dx = 0.0073;
-    full.numerics.integrator = TimeIntegration::Verlet;
-    full.output.t_end = 0.1;
-    let (_tmp, a, b, _) = whole_and_resumed(&full, 0.05);
-    let read = |d: &std::path::Path, f: &str| std::fs::read_to_string(d.join(f)).unwrap();
-    assert_eq!(read(&a, "series.csv"), read(&b, "series.csv"), "series.csv differs");
-    assert!(read(&a, "frames/frame_00002.vtu") == read(&b, "frames/frame_00002.vtu"), "the last frame differs");
+    for integ in [TimeIntegration::Verlet, TimeIntegration::PositionVerlet] {
+        let mut full = shipped("dam_break");
+        full.numerics.dx = 0.0073;
+        full.numerics.integrator = integ;
+        full.output.t_end = 0.1;
+        let (_tmp, a, b, _) = whole_and_resumed(&full, 0.05);
+        let read = |d: &std::path::Path, f: &str| std::fs::read_to_string(d.join(f)).unwrap();
+        assert_eq!(read(&a, "series.csv"), read(&b, "series.csv"), "{integ:?}: series.csv differs");
+        assert!(read(&a, "frames/frame_00002.vtu") == read(&b, "frames/frame_00002.vtu"), "{integ:?}: the last frame differs");
+    }
 }
 
-/// The heated dam break past the cylinder with Verlet on 1 and 3 threads: the same series to the
-/// bit, and the heat balance closed to round-off (the trapezoid of the body's heat flow is what
-/// the two half kicks give the water).
+/// The heated dam break past the cylinder with either Verlet on 1 and 3 threads: the same
+/// series to the bit, and the heat balance closed to round-off (the body's heat flows the
+/// integrator integrates are what its updates of T give the water).
 #[test]
 fn verlet_heat_balance_and_thread_count() {
+    for integ in [TimeIntegration::Verlet, TimeIntegration::PositionVerlet] {
+        verlet_heat_balance_and_thread_count_with(integ);
+    }
+}
+
+fn verlet_heat_balance_and_thread_count_with(integ: TimeIntegration) {
     let mut case = thermosph::run::load_case("dam_break_cylinder").unwrap();
     case.numerics.dx = 0.04;
-    case.numerics.integrator = TimeIntegration::Verlet;
+    case.numerics.integrator = integ;
     // the water reaches the hot cylinder at t ≈ 0.35 s
     case.output.t_end = 0.6;
     let run_on = |threads: usize| {
@@ -70,10 +78,10 @@ fn verlet_heat_balance_and_thread_count() {
     };
     let (s1, j1) = run_on(1);
     let (s3, _) = run_on(3);
-    assert!(s1 == s3, "series.csv differs between 1 and 3 threads");
+    assert!(s1 == s3, "{integ:?}: series.csv differs between 1 and 3 threads");
     let m = &j1["metrics"];
     let bal = m["heat_balance_error_relative"].as_f64().unwrap();
-    eprintln!("verlet heat balance {bal:.2e}, heat supplied {}", m["heat_supplied"]);
+    eprintln!("{integ:?} heat balance {bal:.2e}, heat supplied {}", m["heat_supplied"]);
     assert!(m["heat_supplied"].as_f64().unwrap() > 0.0);
     assert!(bal.abs() < 1e-10, "heat balance {bal}");
 }
@@ -106,6 +114,45 @@ fn verlet_with_open_boundaries() {
     }
     assert!((last(&series, "n_fluid") - last(&reference, "n_fluid")).abs() <= 1.0);
     eprintln!("cd at t = 0.6: verlet {:.4}, midpoint {:.4}", last(&series, "cd"), last(&reference, "cd"));
+}
+
+/// The inviscid Taylor–Green vortex at L/Δx = 25 (viscosity, δ-term and shifting off: the
+/// semi-discrete continuity and pressure gradient conserve E_k + elastic energy) to t = 0.5, a
+/// step at `cfl`: the relative change of that energy.
+fn inviscid_energy_change(integrator: TimeIntegration, cfl: f64) -> f64 {
+    let mut c = shipped("taylor_green");
+    c.numerics.dx = 0.04;
+    c.numerics.cfl = cfl;
+    c.numerics.integrator = integrator;
+    c.physics.viscosity = false;
+    c.physics.delta_sph = false;
+    c.physics.shifting = false;
+    let s = series_to(c, 0.5);
+    let e: Vec<f64> = column(&s, "kinetic_energy").iter().zip(column(&s, "elastic_energy")).map(|(k, el)| k + el).collect();
+    e[e.len() - 1] / e[0] - 1.0
+}
+
+/// `position_verlet` is symplectic on the acoustic pair (ρ drifted as a position, module
+/// `integrator`): the energy the semi-discrete system conserves changes by an O(dt²) error that
+/// stays small at three times the shipped step, where the midpoint rule gains energy (measured:
+/// `position_verlet` −7.7·10⁻⁵ at cfl 0.25, −7.1·10⁻⁴ at 0.75, order 2.0; midpoint +18% at 0.75).
+#[test]
+fn position_verlet_conserves_energy_at_three_times_the_step() {
+    let pv = [0.25, 0.75].map(|c| inviscid_energy_change(TimeIntegration::PositionVerlet, c));
+    let mid = inviscid_energy_change(TimeIntegration::Midpoint, 0.75);
+    let order = (pv[1] / pv[0]).abs().ln() / 3f64.ln();
+    eprintln!("inviscid Taylor–Green, E(0.5)/E(0) − 1: position_verlet cfl 0.25 {:.2e}, 0.75 {:.2e} (order {order:.2}); midpoint 0.75 {mid:.2e}", pv[0], pv[1]);
+    assert!(pv[1].abs() < 2e-3 && (1.7..2.3).contains(&order), "position_verlet: {pv:?}, order {order}");
+    assert!(mid > 10.0 * pv[1].abs(), "midpoint at cfl 0.75: {mid}");
+}
+
+/// `position_verlet` with open boundaries is refused, naming the key.
+#[test]
+fn position_verlet_refuses_open_boundaries() {
+    let mut c = common::stream_past_cylinder();
+    c.numerics.integrator = TimeIntegration::PositionVerlet;
+    let e = c.validate().unwrap_err().to_string();
+    assert!(e.contains("numerics.integrator") && e.contains("open boundaries"), "{e}");
 }
 
 /// An unknown integrator is refused, naming the key.
