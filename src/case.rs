@@ -1087,9 +1087,6 @@ impl Case {
         if !self.open_boundary.is_empty() && self.physics.free_surface {
             return err("physics.free_surface", "must be off with open boundaries (a channel has no free surface)");
         }
-        if !self.open_boundary.is_empty() && self.numerics.integrator == TimeIntegration::PositionVerlet {
-            return err("numerics.integrator", "position_verlet does not take open boundaries (its buffers are not drifted); use midpoint or verlet");
-        }
         Ok(())
     }
 

@@ -30,8 +30,9 @@
 //!   there, after a reordering, gives them to O(dt²)). On ρ̇ = −ρ0∇·u, u̇ = −∇p/ρ0 a step multiplies a mode by a root of
 //!   μ² − (2 − ω²dt²)μ + 1 = 0: |μ| = 1 for ω dt ≤ 2 (the midpoint rule and Verlet amplify at
 //!   every ω dt). The terms that read u (viscosity, AV) and T take the midpoint rule, stable
-//!   for −2 ≤ z ≤ 0 on a decaying mode. Two evaluations per step;
-//!   pass 1 at the second (the first keeps it). No open boundaries (`Case::validate`).
+//!   for −2 ≤ z ≤ 0 on a decaying mode. Two evaluations per step, pass 1 at the second (the
+//!   first keeps it). Open boundaries as with Verlet: the lists last the whole step, buffer
+//!   particles take no kicks.
 //!
 //! The midpoint rule reads pass 1 (L_i, ⟨∇ρ⟩ᴸ) of the step's start at the midpoint, an O(dt)
 //! lag in the δ-term; Verlet takes pass 1 at its one evaluation.
@@ -88,12 +89,7 @@ impl Integrator {
     pub fn prepare(&mut self, s: &mut Scene, sc: &mut Scheme) -> Result<f64, String> {
         match s.case.numerics.integrator {
             TimeIntegration::Midpoint => sc.evaluate(s, Stage::Start)?,
-            TimeIntegration::PositionVerlet => {
-                if !sc.lists.valid() {
-                    sc.evaluate(s, Stage::Whole)?;
-                }
-            }
-            TimeIntegration::Verlet => {
+            TimeIntegration::Verlet | TimeIntegration::PositionVerlet => {
                 let current = sc.lists.valid();
                 if s.open.is_some() {
                     // the buffers are flushed where the lists would not last to the step's
@@ -237,7 +233,7 @@ impl Integrator {
     }
 
     /// Drift–kick–drift with ρ drifted as a position (module doc); the saved arrays hold u^n,
-    /// T^n. No open boundaries, so every particle takes the rates.
+    /// T^n and ρ^{n+½}. Buffer particles have no rates (the drifts leave their ρ and T).
     fn position_verlet(&mut self, s: &mut Scene, sc: &mut Scheme, dt: f64) -> Result<(), String> {
         let h = 0.5 * dt;
         let eos = s.eos;
@@ -273,15 +269,21 @@ impl Integrator {
         let f = &mut s.fluid;
         let rates = &sc.rates;
         let (vx0, vy0) = (&self.vx0, &self.vy0);
+        // buffer particles (open boundaries) keep what their buffer's update gave them and
+        // move at that velocity
+        let kind = &f.kind;
+        let fluid = crate::particles::Kind::Fluid as u8;
         f.x.par_iter_mut().zip(f.y.par_iter_mut()).zip(f.vx.par_iter_mut().zip(f.vy.par_iter_mut())).enumerate().for_each(|(i, ((x, y), (vx, vy)))| {
-            *vx = vx0[i] + dt * rates[i].ax;
-            *vy = vy0[i] + dt * rates[i].ay;
+            if kind[i] == fluid {
+                *vx = vx0[i] + dt * rates[i].ax;
+                *vy = vy0[i] + dt * rates[i].ay;
+            }
             *x += h * *vx;
             *y += h * *vy;
         });
         if let Some(t) = &mut f.temperature {
             let t0 = &self.t0;
-            t.par_iter_mut().enumerate().for_each(|(i, t)| *t = t0[i] + dt * rates[i].dtemp);
+            t.par_iter_mut().enumerate().filter(|(i, _)| kind[*i] == fluid).for_each(|(i, t)| *t = t0[i] + dt * rates[i].dtemp);
         }
         // ρ^{n+½} kept; the second evaluation at ρ^{n+1} predicted with the first's Dρ
         self.rho0.clear();
@@ -293,8 +295,8 @@ impl Integrator {
         s.t += h;
         sc.evaluate(s, Stage::Whole)?;
         let f = &mut s.fluid;
-        let (rates, rhoh) = (&sc.rates, &self.rho0);
-        f.rho.par_iter_mut().zip(f.p.par_iter_mut()).enumerate().for_each(|(i, (rho, p))| {
+        let (rates, rhoh, kind) = (&sc.rates, &self.rho0, &f.kind);
+        f.rho.par_iter_mut().zip(f.p.par_iter_mut()).enumerate().filter(|(i, _)| kind[*i] == fluid).for_each(|(i, (rho, p))| {
             *rho = rhoh[i] + h * rates[i].drho;
             *p = eos.pressure(*rho);
         });

@@ -86,34 +86,35 @@ fn verlet_heat_balance_and_thread_count_with(integ: TimeIntegration) {
     assert!(bal.abs() < 1e-10, "heat balance {bal}");
 }
 
-/// Verlet with open boundaries (the uniform stream past a cylinder: buffers filled and emptied,
-/// crossings, reordering): resumed bit for bit, and the particles through the inflow and the
-/// outflow those of the midpoint rule to within one particle (the counters' granularity). The
-/// drag of this start-up (t ≤ 0.6, 748 particles) is printed, not compared: its samples jump by
-/// 10% from one to the next under either rule.
+/// Either Verlet with open boundaries (the uniform stream past a cylinder: buffers filled and
+/// emptied, crossings, reordering): resumed bit for bit, and the particles through the inflow
+/// and the outflow those of the midpoint rule to within one particle (the counters'
+/// granularity). The drag of this start-up (t ≤ 0.6, 748 particles) is printed, not compared:
+/// its samples jump by 10% from one to the next under either rule.
 #[test]
 fn verlet_with_open_boundaries() {
-    let mut full = common::stream_past_cylinder();
-    full.numerics.integrator = TimeIntegration::Verlet;
-    full.output.t_end = 0.6;
-    full.output.frame_every = 3;
-    let (_tmp, a, b, _) = whole_and_resumed(&full, 0.3);
-    let read = |d: &std::path::Path| std::fs::read_to_string(d.join("series.csv")).unwrap();
-    let series = read(&a);
-    assert_eq!(series, read(&b), "series.csv differs");
-    let mut mid = full.clone();
-    mid.numerics.integrator = TimeIntegration::Midpoint;
+    let mut mid = common::stream_past_cylinder();
+    mid.output.t_end = 0.6;
+    mid.output.frame_every = 3;
     let dir = tempfile::tempdir().unwrap();
     thermosph::run::run(&mid, &opts(&dir)).unwrap();
+    let read = |d: &std::path::Path| std::fs::read_to_string(d.join("series.csv")).unwrap();
     let reference = read(&dir.path().join("run"));
     let last = |s: &str, name: &str| *column(s, name).last().unwrap();
-    let m = full.material.rho0 * full.numerics.dx * full.numerics.dx;
-    for name in ["mass_in", "mass_out"] {
-        let (v, r) = (last(&series, name), last(&reference, name));
-        assert!((v - r).abs() <= m * (1.0 + 1e-9), "{name}: verlet {v}, midpoint {r}");
+    for integ in [TimeIntegration::Verlet, TimeIntegration::PositionVerlet] {
+        let mut full = mid.clone();
+        full.numerics.integrator = integ;
+        let (_tmp, a, b, _) = whole_and_resumed(&full, 0.3);
+        let series = read(&a);
+        assert_eq!(series, read(&b), "{integ:?}: series.csv differs");
+        let m = full.material.rho0 * full.numerics.dx * full.numerics.dx;
+        for name in ["mass_in", "mass_out"] {
+            let (v, r) = (last(&series, name), last(&reference, name));
+            assert!((v - r).abs() <= m * (1.0 + 1e-9), "{integ:?} {name}: {v}, midpoint {r}");
+        }
+        assert!((last(&series, "n_fluid") - last(&reference, "n_fluid")).abs() <= 1.0, "{integ:?}: particle count");
+        eprintln!("cd at t = 0.6: {integ:?} {:.4}, midpoint {:.4}", last(&series, "cd"), last(&reference, "cd"));
     }
-    assert!((last(&series, "n_fluid") - last(&reference, "n_fluid")).abs() <= 1.0);
-    eprintln!("cd at t = 0.6: verlet {:.4}, midpoint {:.4}", last(&series, "cd"), last(&reference, "cd"));
 }
 
 /// The inviscid Taylor–Green vortex at L/Δx = 25 (viscosity, δ-term and shifting off: the
@@ -144,15 +145,6 @@ fn position_verlet_conserves_energy_at_three_times_the_step() {
     eprintln!("inviscid Taylor–Green, E(0.5)/E(0) − 1: position_verlet cfl 0.25 {:.2e}, 0.75 {:.2e} (order {order:.2}); midpoint 0.75 {mid:.2e}", pv[0], pv[1]);
     assert!(pv[1].abs() < 2e-3 && (1.7..2.3).contains(&order), "position_verlet: {pv:?}, order {order}");
     assert!(mid > 10.0 * pv[1].abs(), "midpoint at cfl 0.75: {mid}");
-}
-
-/// `position_verlet` with open boundaries is refused, naming the key.
-#[test]
-fn position_verlet_refuses_open_boundaries() {
-    let mut c = common::stream_past_cylinder();
-    c.numerics.integrator = TimeIntegration::PositionVerlet;
-    let e = c.validate().unwrap_err().to_string();
-    assert!(e.contains("numerics.integrator") && e.contains("open boundaries"), "{e}");
 }
 
 /// An unknown integrator is refused, naming the key.
