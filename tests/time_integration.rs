@@ -1,6 +1,7 @@
-//! Time integration (`numerics.integrator`, module `integrator`): both rules converge at second
-//! order in dt; velocity Verlet resumes bit for bit (with open boundaries too), does not depend
-//! on the thread count and closes the heat balance to round-off.
+//! Time integration (`numerics.integrator`, module `integrator`): the three rules converge at
+//! second order in dt; both Verlets resume bit for bit (with open boundaries too), do not depend
+//! on the thread count and close the heat balance to round-off; `position_verlet` conserves the
+//! semi-discrete energy at three times the shipped step.
 
 mod common;
 use common::{column, opts, series_to, shipped, whole_and_resumed};
