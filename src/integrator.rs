@@ -30,8 +30,8 @@
 //!   there, after a reordering, gives them to O(dt²)). On ρ̇ = −ρ0∇·u, u̇ = −∇p/ρ0 a step multiplies a mode by a root of
 //!   μ² − (2 − ω²dt²)μ + 1 = 0: |μ| = 1 for ω dt ≤ 2 (the midpoint rule and Verlet amplify at
 //!   every ω dt). The terms that read u (viscosity, AV) and T take the midpoint rule, stable
-//!   for −2 ≤ z ≤ 0 on a decaying mode. Two evaluations per step, pass 1 at the second (the
-//!   first keeps it). Open boundaries as with Verlet: the lists last the whole step, buffer
+//!   for −2 ≤ z ≤ 0 on a decaying mode. Two evaluations per step: the loads on the bodies at
+//!   the first only, pass 1 and the shifting sums at the second only. Open boundaries as with Verlet: the lists last the whole step, buffer
 //!   particles take no kicks.
 //!
 //! The midpoint rule reads pass 1 (L_i, ⟨∇ρ⟩ᴸ) of the step's start at the midpoint, an O(dt)
@@ -261,7 +261,7 @@ impl Integrator {
             t.par_iter_mut().enumerate().for_each(|(i, t)| *t += h * rates[i].dtemp);
         }
         s.t += h;
-        sc.evaluate(s, Stage::Midpoint)?;
+        sc.evaluate(s, Stage::Kick)?;
         // heat through each body over the step: the flows the kick of T applies
         for (acc, l) in sc.heat_integral.iter_mut().zip(&sc.body_loads) {
             *acc += dt * l.heat;
@@ -293,7 +293,7 @@ impl Integrator {
             *p = eos.pressure(*rho);
         });
         s.t += h;
-        sc.evaluate(s, Stage::Whole)?;
+        sc.evaluate(s, Stage::Drift)?;
         let f = &mut s.fluid;
         let (rates, rhoh, kind) = (&sc.rates, &self.rho0, &f.kind);
         f.rho.par_iter_mut().zip(f.p.par_iter_mut()).enumerate().filter(|(i, _)| kind[*i] == fluid).for_each(|(i, (rho, p))| {

@@ -36,6 +36,10 @@ pub enum Stage {
     /// The one evaluation of a Verlet step: pass 1, free-surface detection and the shifting
     /// sums (no open boundaries, so no flush).
     Whole,
+    /// The first evaluation of a position-Verlet step: pass 1's results kept, no shifting sums.
+    Kick,
+    /// Its second: as `Whole`, but the loads on the bodies are left as `Kick` gave them.
+    Drift,
 }
 
 /// Which terms are on (from `[physics]`).
@@ -238,7 +242,7 @@ impl Scheme {
     /// a rebuild at the start of a step first flushes the open-boundary buffers (the particle
     /// set may change only there). What runs depends on the `Stage`.
     pub fn evaluate(&mut self, s: &mut Scene, stage: Stage) -> Result<(), String> {
-        let start = stage != Stage::Midpoint;
+        let start = !matches!(stage, Stage::Midpoint | Stage::Kick);
         let mut clock = std::time::Instant::now();
         let mut lap = |k: usize, ps: &mut [f64; 5]| {
             let now = std::time::Instant::now();
@@ -274,7 +278,8 @@ impl Scheme {
             }
         }
         self.gather_pair_sides(s);
-        self.pass_rates(s, stage != Stage::Start, self.load_ghost.iter().any(|&b| b));
+        let loads = stage != Stage::Drift && self.load_ghost.iter().any(|&b| b);
+        self.pass_rates(s, !matches!(stage, Stage::Start | Stage::Kick), loads);
         if let Some(ob) = &s.open {
             // buffer particles keep their values and move at their velocity, unshifted
             for i in ob.buffer_particles() {
