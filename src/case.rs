@@ -655,8 +655,8 @@ impl Case {
 
     /// The time-step limits (SPEC §1) of the case at smoothing length h and speed of sound c0, for the largest speed
     /// `u_max` and acceleration `a_max` (∞ where a term is absent). With `verlet` the diffusive
-    /// limits are halved: on a decaying mode (z = λ dt < 0) the midpoint rule (and
-    /// `position_verlet`) is stable for z ≥ −2, Verlet for z ≥ −1 (module `integrator`).
+    /// limits are halved (and with `position_verlet`): on a decaying mode (z = λ dt < 0) the
+    /// midpoint rule is stable for z ≥ −2, the two Verlets for z ≥ −1 (module `integrator`).
     pub fn limits(&self, h: f64, c0: f64, u_max: f64, a_max: f64) -> DtLimits {
         let m = &self.material;
         let kappa = match (m.conductivity, m.cp) {
@@ -665,8 +665,8 @@ impl Case {
         };
         let inf = f64::INFINITY;
         let diffusive = match self.numerics.integrator {
-            TimeIntegration::Midpoint | TimeIntegration::PositionVerlet => 0.125,
-            TimeIntegration::Verlet => 0.0625,
+            TimeIntegration::Midpoint => 0.125,
+            TimeIntegration::Verlet | TimeIntegration::PositionVerlet => 0.0625,
         };
         DtLimits {
             acoustic: self.numerics.cfl * h / (c0 + u_max),
@@ -685,15 +685,15 @@ impl Case {
 
     /// The time-step limits (SPEC §1, `limits`) the case alone decides, with their
     /// names: acoustic cfl h/(c0 + U) with U the largest declared speed, viscous 0.125 h²/ν,
-    /// thermal 0.125 h²/κ (0.0625 with `verlet`), force 0.25 √(h/|g|) (the flow's acceleration
+    /// thermal 0.125 h²/κ (0.0625 with either Verlet), force 0.25 √(h/|g|) (the flow's acceleration
     /// is at least gravity's); absent terms are left out.
     pub fn dt_limits(&self) -> Vec<(&'static str, f64)> {
         let u = self.largest_declared_speed();
         let g = self.material.gravity[0].hypot(self.material.gravity[1]);
         let l = self.limits(self.h(), self.c0(), u, g);
         let (viscous, thermal) = match self.numerics.integrator {
-            TimeIntegration::Midpoint | TimeIntegration::PositionVerlet => ("viscous 0.125 h²/ν", "thermal 0.125 h²/κ"),
-            TimeIntegration::Verlet => ("viscous 0.0625 h²/ν (verlet)", "thermal 0.0625 h²/κ (verlet)"),
+            TimeIntegration::Midpoint => ("viscous 0.125 h²/ν", "thermal 0.125 h²/κ"),
+            TimeIntegration::Verlet | TimeIntegration::PositionVerlet => ("viscous 0.0625 h²/ν (verlet)", "thermal 0.0625 h²/κ (verlet)"),
         };
         let named = [("acoustic cfl h/(c0 + U)", l.acoustic), (viscous, l.viscous), (thermal, l.thermal), ("force 0.25 √(h/|g|)", l.force)];
         named.into_iter().filter(|n| n.1 != f64::INFINITY).collect()

@@ -22,17 +22,19 @@
 //!
 //! - `position_verlet`: drift–kick–drift (Störmer–Verlet) with the density drifted as a
 //!   position, the split of SPHinXsys's acoustic step (Zhang, Rezavand & Hu 2020): x^{n+½} =
-//!   x^n + ½dt u^n, ρ^{n+½} = ρ^n + ½dt Dρ^n; the rates at x^{n+½}, ρ^{n+½} (u and T predicted
-//!   as u^n + ½dt a^n, T^n + ½dt Ṫ^n) give u^{n+1} = u^n + dt a, T^{n+1} = T^n + dt Ṫ;
-//!   x^{n+1} = x^{n+½} + ½dt u^{n+1};
-//!   the rates at x^{n+1}, u^{n+1} and ρ^{n+½} + ½dt Dρ^{n+½} (the first evaluation's) give
-//!   ρ^{n+1} = ρ^{n+½} + ½dt Dρ^{n+1}, and serve as the next step's start (so a fresh evaluation
-//!   there, after a reordering, gives them to O(dt²)). On ρ̇ = −ρ0∇·u, u̇ = −∇p/ρ0 a step multiplies a mode by a root of
+//!   x^n + ½dt u^n, ρ^{n+½} = ρ^n + ½dt Dρ^n; the momentum and heat terms at x^{n+½}, ρ^{n+½}
+//!   (u and T predicted with the last such evaluation's a and Ṫ) give u^{n+1} = u^n + dt a,
+//!   T^{n+1} = T^n + dt Ṫ; x^{n+1} = x^{n+½} + ½dt u^{n+1}; the density terms (and the shifting
+//!   sums) at x^{n+1}, u^{n+1} and ρ^{n+½} + ½dt Dρ^n give ρ^{n+1} = ρ^{n+½} + ½dt Dρ^{n+1}. Each
+//!   evaluation's pass 2 computes its part only (`Stage::Kick`, `Stage::Drift`); a fresh
+//!   evaluation (after a reordering) computes both at the current state, O(dt²) from the
+//!   lagged ones. On ρ̇ = −ρ0∇·u, u̇ = −∇p/ρ0 a step multiplies a mode by a root of
 //!   μ² − (2 − ω²dt²)μ + 1 = 0: |μ| = 1 for ω dt ≤ 2 (the midpoint rule and Verlet amplify at
-//!   every ω dt). The terms that read u (viscosity, AV) and T take the midpoint rule, stable
-//!   for −2 ≤ z ≤ 0 on a decaying mode. Two evaluations per step: the loads on the bodies at
-//!   the first only, pass 1 and the shifting sums at the second only. Open boundaries as with Verlet: the lists last the whole step, buffer
-//!   particles take no kicks.
+//!   every ω dt). On a decaying mode of the terms that read u (viscosity, AV) or T the lagged
+//!   prediction gives Verlet's μ² − (1 + 3z/2)μ + z/2 = 0, so its diffusive limits are
+//!   Verlet's. The loads on the bodies at the first evaluation only, pass 1 at the second
+//!   only. Open boundaries as with Verlet: the lists last the whole step, buffer particles
+//!   take no kicks.
 //!
 //! The midpoint rule reads pass 1 (L_i, ⟨∇ρ⟩ᴸ) of the step's start at the midpoint, an O(dt)
 //! lag in the δ-term; Verlet takes pass 1 at its one evaluation.
@@ -41,7 +43,7 @@
 //! (the midpoint, or R^{n+1}).
 //!
 //! Time-step limits (SPEC §1): acoustic `cfl h/(c0 + U_max)`, viscous `0.125 h²/ν`,
-//! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ` (the diffusive two halved with Verlet).
+//! force `0.25 √(h/|a|max)`, thermal `0.125 h²/κ` (the diffusive two halved with either Verlet).
 
 use crate::case::{DtLimits, ShiftedTemperature, TimeIntegration};
 use crate::scene::{surfaces, Scene};
@@ -248,7 +250,7 @@ impl Integrator {
                 let r = &rates[i];
                 *x += h * *vx;
                 *y += h * *vy;
-                // the terms that read u (viscosity, AV) at u^{n+½} predicted
+                // the terms that read u (viscosity, AV) at u^{n+½} predicted with the last kick's a
                 *vx += h * r.ax;
                 *vy += h * r.ay;
                 *rho += h * r.drho;
@@ -285,7 +287,7 @@ impl Integrator {
             let t0 = &self.t0;
             t.par_iter_mut().enumerate().filter(|(i, _)| kind[*i] == fluid).for_each(|(i, t)| *t = t0[i] + dt * rates[i].dtemp);
         }
-        // ρ^{n+½} kept; the second evaluation at ρ^{n+1} predicted with the first's Dρ
+        // ρ^{n+½} kept; the second evaluation at ρ^{n+1} predicted with Dρ^n (`Kick` leaves it)
         self.rho0.clear();
         self.rho0.extend_from_slice(&f.rho);
         f.rho.par_iter_mut().zip(f.p.par_iter_mut()).enumerate().for_each(|(i, (rho, p))| {

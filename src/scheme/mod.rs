@@ -36,9 +36,21 @@ pub enum Stage {
     /// The one evaluation of a Verlet step: pass 1, free-surface detection and the shifting
     /// sums (no open boundaries, so no flush).
     Whole,
-    /// The first evaluation of a position-Verlet step: pass 1's results kept, no shifting sums.
+    /// The first evaluation of a position-Verlet step: pass 1's results kept; the momentum and
+    /// heat terms and the loads only (`Part::Kick`).
     Kick,
-    /// Its second: as `Whole`, but the loads on the bodies are left as `Kick` gave them.
+    /// Its second: pass 1, free-surface detection, the density terms and the shifting sums
+    /// only (`Part::Drift`); the loads left as `Kick` gave them.
+    Drift,
+}
+
+/// The part of the rates a pass 2 computes; the other fields keep their values.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Part {
+    All,
+    /// a, Ṫ (with the loads).
+    Kick,
+    /// Dρ, the shifting sums, ∇T and the temperature range of a shifted temperature.
     Drift,
 }
 
@@ -278,8 +290,12 @@ impl Scheme {
             }
         }
         self.gather_pair_sides(s);
-        let loads = stage != Stage::Drift && self.load_ghost.iter().any(|&b| b);
-        self.pass_rates(s, !matches!(stage, Stage::Start | Stage::Kick), loads);
+        let part = match stage {
+            Stage::Kick => Part::Kick,
+            Stage::Drift => Part::Drift,
+            _ => Part::All,
+        };
+        self.pass_rates(s, !matches!(stage, Stage::Start | Stage::Kick), part);
         if let Some(ob) = &s.open {
             // buffer particles keep their values and move at their velocity, unshifted
             for i in ob.buffer_particles() {
@@ -438,7 +454,8 @@ impl Scheme {
     /// Pass 2 with the terms the case declares, the shifting sums (eq. 12) only where they are
     /// used (the midpoint), the temperature gradient only for a shifted particle's temperature;
     /// then the loads on the ghosts that carry them (`with_loads`) from the same terms.
-    fn pass_rates(&mut self, s: &Scene, with_shifting: bool, with_loads: bool) {
+    fn pass_rates(&mut self, s: &Scene, with_shifting: bool, part: Part) {
+        let with_loads = part != Part::Drift && self.load_ghost.iter().any(|&b| b);
         let t = self.terms;
         let (k, f, w) = (&s.kernel, &s.fluid, &s.walls.set);
         let heat = f.temperature.is_some();
@@ -465,16 +482,31 @@ impl Scheme {
         let shifting = shifting::ShiftingSum { inv_w_dx: self.coef.inv_w_dx, fluid_mass: &f.mass, ghost_mass: &w.mass };
         let relaxation = continuity::VolumeRelaxation { geo: &self.geo, inv_gamma0: self.coef.inv_gamma0, tolerance: self.coef.volume_tolerance, inv_tau: self.coef.inv_tau_volume };
         let grad_t = shift && heat && self.shift_temperature.is_some();
-        with_terms!(lp.rates(&mut self.rates);
-            always continuity;
-            always pressure;
-            t.delta_sph => diffusion;
-            t.viscosity => viscosity;
-            t.artificial_viscosity => av;
-            heat => { grad_t => conduction.with_gradient(), _ => conduction };
-            shift => shifting;
-            t.volume_relaxation => relaxation;
-        );
+        match part {
+            Part::All => with_terms!(lp.rates(&mut self.rates, part);
+                always continuity;
+                always pressure;
+                t.delta_sph => diffusion;
+                t.viscosity => viscosity;
+                t.artificial_viscosity => av;
+                heat => { grad_t => conduction.with_gradient(), _ => conduction };
+                shift => shifting;
+                t.volume_relaxation => relaxation;
+            ),
+            Part::Kick => with_terms!(lp.rates(&mut self.rates, part);
+                always pressure;
+                t.viscosity => viscosity;
+                t.artificial_viscosity => av;
+                heat => conduction;
+            ),
+            Part::Drift => with_terms!(lp.rates(&mut self.rates, part);
+                always continuity;
+                t.delta_sph => diffusion;
+                grad_t => conduction.with_gradient();
+                shift => shifting;
+                t.volume_relaxation => relaxation;
+            ),
+        }
         if with_loads {
             // the loads' reactions come from the momentum and heat terms alone
             self.ghost_loads.resize(w.len(), loads::Load::default());
@@ -524,7 +556,7 @@ impl PairLoop<'_> {
     /// The rates of every fluid particle: its fluid pairs, its ghost pairs, the terms' own
     /// per-particle parts, and gravity. The self pair (j = i) contributes nothing: every term
     /// carries r_ij or u_j − u_i.
-    fn rates<T: PairTerm>(&self, terms: &T, out: &mut [Rates]) {
+    fn rates<T: PairTerm>(&self, terms: &T, out: &mut [Rates], part: Part) {
         let (k, eta2) = (self.kernel, self.eta2);
         let (f, w) = (&self.scene.fluid, &self.scene.walls.set);
         let r2max = k.support2();
@@ -557,7 +589,11 @@ impl PairLoop<'_> {
             let mut r = sums.rates;
             r.ax += g[0];
             r.ay += g[1];
-            *out = r;
+            match part {
+                Part::All => *out = r,
+                Part::Kick => (out.ax, out.ay, out.dtemp) = (r.ax, r.ay, r.dtemp),
+                Part::Drift => (out.drho, out.shift, out.grad_t, out.t_range) = (r.drho, r.shift, r.grad_t, r.t_range),
+            }
         });
     }
 

@@ -190,6 +190,7 @@ macro_rules! tuple_term {
 }
 
 tuple_term!(A 0, B 1, C 2, D 3);
+tuple_term!(A 0, B 1, C 2, D 3, E 4);
 tuple_term!(A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7);
 
 /// Calls `$obj.$method(&terms, $args…)` with the tuple of the terms whose flag is on and [`Off`]
