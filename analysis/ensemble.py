@@ -11,7 +11,11 @@ max. Each later group against the first: the difference of the means, relative t
 group's mean, and that difference over its standard error √(s₁²/n₁ + s₂²/n₂) (Welch's t: a
 difference of a few standard errors or less is not resolved by the ensembles; a group of one
 run, e.g. a committed single run, is given the first group's s). The metric is
-read as the studies read it (`study.SCENES`). Writes `ensemble.json` and `ensemble.md`.
+read as the studies read it (`study.SCENES`). Each run's health over its whole series, where
+its `series.csv` has the columns (min–max over a group's runs): the largest elastic energy,
+the largest max |ρ/ρ0 − 1|, the samples outside ρ0 ± 5%, and the largest rise of the
+mechanical energy (kinetic + potential + elastic) above its first value, relative to it.
+Writes `ensemble.json` and `ensemble.md`.
 """
 from __future__ import annotations
 
@@ -28,7 +32,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 if HERE not in sys.path:
     sys.path.insert(0, HERE)
 import study  # noqa: E402
-from common import relative_error  # noqa: E402
+from common import read_series, relative_error  # noqa: E402
+
+HEALTH_COLUMNS = ("kinetic_energy", "potential_energy", "elastic_energy", "max_density_deviation")
+DENSITY_BAND = 0.05
 
 
 def group_stats(values: List[float]) -> Dict[str, float]:
@@ -46,6 +53,19 @@ def against(first: Dict[str, float], other: Dict[str, float]) -> Dict[str, float
     se = math.sqrt(first["std"] ** 2 / first["n"] + s2 ** 2 / other["n"])
     return {"difference": diff, "relative": relative_error(other["mean"], first["mean"]),
             "t": diff / se if se > 0 else math.nan}
+
+
+def health(run: str):
+    """A run's largest elastic energy, largest density deviation, samples outside the ±5% band
+    and largest relative rise of the mechanical energy; None without the columns."""
+    s = read_series(run)
+    if any(c not in s for c in HEALTH_COLUMNS):
+        return None
+    e = s["kinetic_energy"] + s["potential_energy"] + s["elastic_energy"]
+    return {"max_elastic_energy": float(s["elastic_energy"].max()),
+            "max_density_deviation": float(s["max_density_deviation"].max()),
+            "samples_outside_band": int((s["max_density_deviation"] > DENSITY_BAND).sum()),
+            "max_energy_rise": float((e.max() - e[0]) / abs(e[0]))}
 
 
 def ensemble(scene: str, metric: str, at: List[float], groups: List[List[str]]) -> dict:
@@ -66,7 +86,8 @@ def ensemble(scene: str, metric: str, at: List[float], groups: List[List[str]]) 
                 raise SystemExit(f"ensemble: group '{name}': no run directory {r}")
         values = {str(a): [read(r, a) for r in runs] for a in at}
         out["groups"].append({"name": name, "runs": [os.path.relpath(r) for r in runs], "values": values,
-                              "stats": {k: group_stats(v) for k, v in values.items()}})
+                              "stats": {k: group_stats(v) for k, v in values.items()},
+                              "health": [health(r) for r in runs]})
     first = out["groups"][0]
     for g in out["groups"][1:]:
         g["against_first"] = {k: against(first["stats"][k], g["stats"][k]) for k in g["stats"]}
@@ -97,6 +118,19 @@ def markdown(r: dict) -> str:
         cells = [f"{100 * (g['stats'][str(a)]['max'] - g['stats'][str(a)]['min']) / g['stats'][str(a)]['mean']:.1f}%"
                  for a in r["at"]]
         lines.append(f"| {g['name']} | " + " | ".join(cells) + " |")
+    rows = [(g["name"], g["health"]) for g in r["groups"] if g.get("health") and all(g["health"])]
+    if rows:
+        lines += ["", "Health of each group's runs over the whole series (min–max over the runs):", "",
+                  "| group | max elastic energy | max abs(ρ/ρ0 − 1) | samples outside ±5% | mechanical energy rise |",
+                  "|---|---|---|---|---|"]
+        for name, hs in rows:
+            def span(key, fmt):
+                v = [h[key] for h in hs]
+                lo, hi = fmt(min(v)), fmt(max(v))
+                return lo if lo == hi else f"{lo}–{hi}"
+            lines.append(f"| {name} | {span('max_elastic_energy', lambda x: f'{x:.3g}')} | "
+                         f"{span('max_density_deviation', lambda x: f'{100 * x:.1f}%')} | "
+                         f"{span('samples_outside_band', str)} | {span('max_energy_rise', lambda x: f'{x:.2g}')} |")
     return "\n".join(lines) + "\n"
 
 

@@ -47,3 +47,24 @@ def test_bad_arguments_are_named(tmp_path):
         E.ensemble("no_such_scene", "t_mean", [1.0], [["A", run]])
     with pytest.raises(SystemExit, match="no run directory"):
         E.ensemble("dam_break_cylinder", "t_mean", [1.0], [["A", str(tmp_path / "missing")]])
+
+
+def test_health_of_a_run(tmp_path):
+    """A series with known energies and densities: the largest elastic energy and density
+    deviation, the samples beyond ±5%, the mechanical energy's largest rise over its first
+    value; a series without the columns has none."""
+    path = tmp_path / "h"
+    os.makedirs(path)
+    with open(path / "series.csv", "w") as fh:
+        fh.write("t,t_star,t_mean,kinetic_energy,potential_energy,elastic_energy,max_density_deviation\n")
+        for t, k, p, el, d in [(0.0, 0.0, 100.0, 0.0, 0.0), (0.1, 10.0, 95.0, 1.0, 0.06),
+                               (0.2, 20.0, 92.0, 0.5, 0.02), (0.3, 5.0, 90.0, 2.0, 0.07)]:
+            fh.write(f"{t},{2 * t},300,{k},{p},{el},{d}\n")
+    h = E.health(str(path))
+    assert h["max_elastic_energy"] == pytest.approx(2.0)
+    assert h["max_density_deviation"] == pytest.approx(0.07)
+    assert h["samples_outside_band"] == 2
+    assert h["max_energy_rise"] == pytest.approx(0.125)  # 112.5 at t = 0.2 against 100
+    assert E.health(_run(tmp_path / "plain", 1.0)) is None
+    r = E.ensemble("dam_break_cylinder", "t_mean", [0.2], [["A", str(path)]])
+    assert "| A | 2 | 7.0% | 2 | 0.12 |" in E.markdown(r)
