@@ -33,9 +33,9 @@ if HERE not in sys.path:
     sys.path.insert(0, HERE)
 import study  # noqa: E402
 from common import read_series, relative_error  # noqa: E402
+from peer_dam_breaks import band_misses  # noqa: E402
 
-HEALTH_COLUMNS = ("kinetic_energy", "potential_energy", "elastic_energy", "max_density_deviation")
-DENSITY_BAND = 0.05
+HEALTH_COLUMNS = ("kinetic_energy", "potential_energy", "elastic_energy", "max_density_deviation", "max_speed")
 
 
 def group_stats(values: List[float]) -> Dict[str, float]:
@@ -64,7 +64,7 @@ def health(run: str):
     e = s["kinetic_energy"] + s["potential_energy"] + s["elastic_energy"]
     return {"max_elastic_energy": float(s["elastic_energy"].max()),
             "max_density_deviation": float(s["max_density_deviation"].max()),
-            "samples_outside_band": int((s["max_density_deviation"] > DENSITY_BAND).sum()),
+            "samples_outside_band": len(band_misses(s)),
             "max_energy_rise": float((e.max() - e[0]) / abs(e[0]))}
 
 

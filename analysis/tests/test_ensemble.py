@@ -56,10 +56,10 @@ def test_health_of_a_run(tmp_path):
     path = tmp_path / "h"
     os.makedirs(path)
     with open(path / "series.csv", "w") as fh:
-        fh.write("t,t_star,t_mean,kinetic_energy,potential_energy,elastic_energy,max_density_deviation\n")
+        fh.write("t,t_star,t_mean,kinetic_energy,potential_energy,elastic_energy,max_density_deviation,max_speed\n")
         for t, k, p, el, d in [(0.0, 0.0, 100.0, 0.0, 0.0), (0.1, 10.0, 95.0, 1.0, 0.06),
                                (0.2, 20.0, 92.0, 0.5, 0.02), (0.3, 5.0, 90.0, 2.0, 0.07)]:
-            fh.write(f"{t},{2 * t},300,{k},{p},{el},{d}\n")
+            fh.write(f"{t},{2 * t},300,{k},{p},{el},{d},1\n")
     h = E.health(str(path))
     assert h["max_elastic_energy"] == pytest.approx(2.0)
     assert h["max_density_deviation"] == pytest.approx(0.07)
