@@ -25,9 +25,8 @@ from typing import Dict, List, Tuple
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import peer_dam_breaks as pdb  # noqa: E402
 from common import read_series  # noqa: E402
-from compare_dam_break import front_from_particles  # noqa: E402
+from pysph_dam_break import observables as pysph_observables  # noqa: E402
 
 BODY = "WaterBody"
 
@@ -89,17 +88,12 @@ def observables(fields: Dict[str, np.ndarray], dx: float, h: float, rho0: float 
     density is within about 1% of ρ0, and the depth with it)."""
     p = fields["position"]
     n = len(p)
+    m = np.full(n, rho0 * dx * dx)
     rho = fields.get("Density", np.full(n, rho0))
-    frame = {"x": p[:, 0], "y": p[:, 1], "mass": np.full(n, rho0 * dx * dx), "density": rho,
-             "fluid": np.ones(n, dtype=bool)}
-    o = {
-        "front_x": front_from_particles(frame["x"], frame["y"], dx, 2.0 * h, math.inf),
-        "left_height": pdb.left_height(frame, dx, band),
-        "left_depth": pdb.left_depth(frame, dx, depth_band),
-    }
+    o = pysph_observables(p[:, 0], p[:, 1], m, rho, (0.0, 0.0), dx, h, band, depth_band)
     if "Velocity" in fields:
         v = fields["Velocity"]
-        o["mechanical_energy"] = float(np.sum(frame["mass"] * (0.5 * np.sum(v * v, axis=1) + gravity * p[:, 1])))
+        o["mechanical_energy"] = float(np.sum(m * (0.5 * np.sum(v * v, axis=1) + gravity * p[:, 1])))
     return o
 
 
