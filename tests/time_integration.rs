@@ -47,11 +47,22 @@ fn verlet_resumed_run_matches_uninterrupted_run() {
         let mut full = shipped("dam_break");
         full.numerics.dx = 0.0073;
         full.numerics.integrator = integ;
+        full.numerics.cfl = verlet_cfl(integ, full.numerics.cfl);
         full.output.t_end = 0.1;
         let (_tmp, a, b, _) = whole_and_resumed(&full, 0.05);
         let read = |d: &std::path::Path, f: &str| std::fs::read_to_string(d.join(f)).unwrap();
         assert_eq!(read(&a, "series.csv"), read(&b, "series.csv"), "{integ:?}: series.csv differs");
         assert!(read(&a, "frames/frame_00002.vtu") == read(&b, "frames/frame_00002.vtu"), "{integ:?}: the last frame differs");
+    }
+}
+
+/// The Courant number a test runs `integ` at: velocity Verlet amplifies the acoustic mode at
+/// the shipped cases' 0.75 (module `integrator`), so it runs at the midpoint rule's 0.25.
+fn verlet_cfl(integ: TimeIntegration, shipped: f64) -> f64 {
+    if integ == TimeIntegration::Verlet {
+        0.25
+    } else {
+        shipped
     }
 }
 
@@ -69,6 +80,7 @@ fn verlet_heat_balance_and_thread_count_with(integ: TimeIntegration) {
     let mut case = thermosph::run::load_case("dam_break_cylinder").unwrap();
     case.numerics.dx = 0.04;
     case.numerics.integrator = integ;
+    case.numerics.cfl = verlet_cfl(integ, case.numerics.cfl);
     // the water reaches the hot cylinder at t ≈ 0.35 s
     case.output.t_end = 0.6;
     let run_on = |threads: usize| {
@@ -95,6 +107,8 @@ fn verlet_heat_balance_and_thread_count_with(integ: TimeIntegration) {
 #[test]
 fn verlet_with_open_boundaries() {
     let mut mid = common::stream_past_cylinder();
+    mid.numerics.integrator = TimeIntegration::Midpoint;
+    mid.numerics.cfl = 0.25;
     mid.output.t_end = 0.6;
     mid.output.frame_every = 3;
     let dir = tempfile::tempdir().unwrap();
@@ -153,7 +167,7 @@ fn position_verlet_conserves_energy_at_three_times_the_step() {
 /// An unknown integrator is refused, naming the key.
 #[test]
 fn unknown_integrator_is_named() {
-    let text = thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.25", "cfl = 0.25\nintegrator = \"leapfrog\"");
+    let text = thermosph::cases::shipped("taylor_green").unwrap().replace("integrator = \"position_verlet\"", "integrator = \"leapfrog\"");
     let e = Case::parse(&text).unwrap_err().to_string();
     assert!(e.contains("integrator"), "{e}");
 }
