@@ -294,7 +294,12 @@ fn corrected_shifted_temperature_leaves_the_buffers_alone() {
 /// fluid; the mass counters must match the fluid mass exactly.
 #[test]
 fn buffers_between_refills_cover_the_support() {
-    let case = shipped("uniform_stream");
+    // the midpoint rule at cfl 0.25: its lists last two or more steps, so the deferred states
+    // occur (at the shipped cfl 0.75 the particles move 0.07 h per step, and the lists, of skin
+    // 0.1 h, are rebuilt at every step)
+    let mut case = shipped("uniform_stream");
+    case.numerics.integrator = thermosph::case::TimeIntegration::Midpoint;
+    case.numerics.cfl = 0.25;
     let mut s = Scene::new(&case).unwrap();
     let mut sc = Scheme::new(&s);
     let mut integ = Integrator::default();
