@@ -8,9 +8,10 @@ use std::f64::consts::PI;
 /// Peak resident memory per particle (fluid and ghost) of a run, bytes: particle arrays, cell
 /// grids, neighbour lists (about 50 neighbours at h = 2Δx), rates and integrator copies.
 /// Measured: the peak RSS (`/usr/bin/time -v`, "Maximum resident set size") of
-/// `thermosph run dam_break_cylinder --dx DX --t-end 0.002 --threads 1` is 10.9, 25.5 and
-/// 82.4 MB at DX = 0.01, 0.005, 0.0025 (10 265, 32 517, 113 019 particles): 0.66 and 0.71 kB
-/// per added particle; rounded up to 1 kB.
+/// `thermosph run dam_break_cylinder --dx DX --t-end 0.002 --threads 1` (a copy with
+/// `integrator = "midpoint"`, `cfl = 0.25`) is 10.9, 25.5 and 82.4 MB at DX = 0.01, 0.005,
+/// 0.0025 (10 265, 32 517, 113 019 particles): 0.66 and 0.71 kB per added particle; rounded up
+/// to 1 kB.
 pub const BYTES_PER_PARTICLE: f64 = 1000.0;
 
 /// Memory per output time, bytes: its schedule entry, and the frame index held twice (run
