@@ -228,16 +228,16 @@ fn fixed_time_step_is_checked_against_the_limits() {
     let stable: f64 = e.split("a stable dt here is ≤ ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
     assert!(e.contains("thermal 0.125 h²/κ") && (stable - 0.125).abs() < 1e-15, "{e}");
     Case::parse(&with_dt(disk, "0.125")).unwrap();
-    // taylor_green (position Verlet): viscous 0.0625 h²/ν = 0.0625 · 0.04²/0.01 = 0.01 above
-    // acoustic 0.75 · 0.04/11; the midpoint rule's viscous limit is twice that
+    // taylor_green: viscous 0.125 h²/ν = 0.125 · 0.04²/0.01 = 0.02 above acoustic 0.25 · 0.04/11;
+    // with position Verlet the viscous limit is half that
     let tg = thermosph::cases::shipped("taylor_green").unwrap();
     let mut c = Case::parse(tg).unwrap();
     let lim = c.dt_limits();
-    assert_eq!(lim.iter().map(|l| l.0).collect::<Vec<_>>(), ["acoustic cfl h/(c0 + U)", "viscous 0.0625 h²/ν (verlet)"]);
-    assert_eq!(lim[1].1, 0.0625 * 0.04 * 0.04 / 0.01);
-    c.numerics.integrator = thermosph::case::TimeIntegration::Midpoint;
+    assert_eq!(lim.iter().map(|l| l.0).collect::<Vec<_>>(), ["acoustic cfl h/(c0 + U)", "viscous 0.125 h²/ν"]);
+    assert_eq!(lim[1].1, 0.125 * 0.04 * 0.04 / 0.01);
+    c.numerics.integrator = thermosph::case::TimeIntegration::PositionVerlet;
     let lim = c.dt_limits();
-    assert_eq!(lim[1], ("viscous 0.125 h²/ν", 0.125 * 0.04 * 0.04 / 0.01));
+    assert_eq!(lim[1], ("viscous 0.0625 h²/ν (verlet)", 0.0625 * 0.04 * 0.04 / 0.01));
 }
 
 /// A fixed dt the case accepts but the flow outgrows stops the run with a diagnosis.
@@ -353,13 +353,13 @@ fn command_line_refuses_bad_sizes_and_steps() {
     assert_eq!(code, Some(2));
     assert!(msg.contains("`numerics.dt`"), "{msg}");
     // a fixed dt is checked at the spacing the run uses: above the limit at the file's dx
-    // (acoustic 2.7e-3 at Δx = 0.02), within it at --dx 0.05 (6.8e-3)
+    // (acoustic 9.1e-4 at Δx = 0.02), within it at --dx 0.05 (2.3e-3)
     let fixed = dir.path().join("fixed.toml");
-    std::fs::write(&fixed, thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.75", "cfl = 0.75\ndt = 0.005")).unwrap();
-    let (code, msg) = run(&["run", fixed.to_str().unwrap(), "--t-end", "0.01", "--quiet", "--out", "fixed_dx"]);
+    std::fs::write(&fixed, thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.25", "cfl = 0.25\ndt = 0.002")).unwrap();
+    let (code, msg) = run(&["run", fixed.to_str().unwrap(), "--t-end", "0.004", "--quiet", "--out", "fixed_dx"]);
     assert_eq!(code, Some(2));
     assert!(msg.contains("`numerics.dt`") && msg.contains("command-line overrides"), "{msg}");
-    let (code, msg) = run(&["run", fixed.to_str().unwrap(), "--dx", "0.05", "--t-end", "0.01", "--quiet", "--out", "fixed_dx"]);
+    let (code, msg) = run(&["run", fixed.to_str().unwrap(), "--dx", "0.05", "--t-end", "0.004", "--quiet", "--out", "fixed_dx"]);
     assert_eq!(code, Some(0), "{msg}");
     // --resume of a folder without a run
     std::fs::create_dir(dir.path().join("empty")).unwrap();

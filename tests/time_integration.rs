@@ -167,7 +167,7 @@ fn position_verlet_conserves_energy_at_three_times_the_step() {
 /// An unknown integrator is refused, naming the key.
 #[test]
 fn unknown_integrator_is_named() {
-    let text = thermosph::cases::shipped("taylor_green").unwrap().replace("integrator = \"position_verlet\"", "integrator = \"leapfrog\"");
+    let text = thermosph::cases::shipped("taylor_green").unwrap().replace("cfl = 0.25", "cfl = 0.25\nintegrator = \"leapfrog\"");
     let e = Case::parse(&text).unwrap_err().to_string();
     assert!(e.contains("integrator"), "{e}");
 }
