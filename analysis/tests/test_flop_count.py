@@ -82,26 +82,33 @@ totals: 377
 """
 
 
+# mnemonic, operands, field of the classification, expected value
+CLASSIFIED = [
+    ("vfnmadd132ps", "%xmm1,%xmm2,%xmm0", "flops", 8),
+    ("vfmadd213sd", "(%rax),%xmm1,%xmm2", "flops", 2),
+    ("addpd", "%xmm1,%xmm0", "flops", 2),
+    ("vaddpd", "%zmm1,%zmm2,%zmm0", "lanes", 8),
+    ("vsqrtsd", "%xmm0,%xmm1,%xmm1", "op", "sqrt"),
+    ("maxss", "%xmm1,%xmm0", "precision", "f32"),
+    ("faddp", "%st,%st(1)", "precision", "x87"),
+    ("vpminsd", "%xmm1,%xmm2,%xmm0", "class", "simd_integer"),
+    ("movsd", "%xmm1,%xmm0", "class", "fp_move"),
+    ("movsl", "%ds:(%rsi),%es:(%rdi)", "class", "other"),
+    ("vcvttsd2si", "%xmm0,%rax", "class", "fp_convert"),
+    ("cmpnlesd", "%xmm1,%xmm0", "class", "fp_compare"),
+    ("vxorpd", "%xmm0,%xmm0,%xmm0", "class", "fp_logic"),
+    ("vbroadcastsd", "%xmm0,%ymm0", "class", "fp_shuffle"),
+    ("roundsd", "$0x9,%xmm0,%xmm0", "class", "fp_round"),
+    ("fldl", "(%rsp)", "class", "x87_other"),
+    ("imul", "%rax,%rdx", "class", "other"),
+]
+
+
 def test_classify():
     assert fc.classify("vfmadd231pd", "%ymm1,%ymm2,%ymm0") == {
         "class": "fp_arith", "op": "fma", "precision": "f64", "lanes": 4, "flops": 8}
-    assert fc.classify("vfnmadd132ps", "%xmm1,%xmm2,%xmm0")["flops"] == 8
-    assert fc.classify("vfmadd213sd", "(%rax),%xmm1,%xmm2")["flops"] == 2
-    assert fc.classify("addpd", "%xmm1,%xmm0")["flops"] == 2
-    assert fc.classify("vaddpd", "%zmm1,%zmm2,%zmm0")["lanes"] == 8
-    assert fc.classify("vsqrtsd", "%xmm0,%xmm1,%xmm1")["op"] == "sqrt"
-    assert fc.classify("maxss", "%xmm1,%xmm0")["precision"] == "f32"
-    assert fc.classify("faddp", "%st,%st(1)")["precision"] == "x87"
-    assert fc.classify("vpminsd", "%xmm1,%xmm2,%xmm0")["class"] == "simd_integer"
-    assert fc.classify("movsd", "%xmm1,%xmm0")["class"] == "fp_move"
-    assert fc.classify("movsl", "%ds:(%rsi),%es:(%rdi)")["class"] == "other"
-    assert fc.classify("vcvttsd2si", "%xmm0,%rax")["class"] == "fp_convert"
-    assert fc.classify("cmpnlesd", "%xmm1,%xmm0")["class"] == "fp_compare"
-    assert fc.classify("vxorpd", "%xmm0,%xmm0,%xmm0")["class"] == "fp_logic"
-    assert fc.classify("vbroadcastsd", "%xmm0,%ymm0")["class"] == "fp_shuffle"
-    assert fc.classify("roundsd", "$0x9,%xmm0,%xmm0")["class"] == "fp_round"
-    assert fc.classify("fldl", "(%rsp)")["class"] == "x87_other"
-    assert fc.classify("imul", "%rax,%rdx")["class"] == "other"
+    for mnemonic, operands, field, expected in CLASSIFIED:
+        assert fc.classify(mnemonic, operands)[field] == expected, (mnemonic, operands, field)
 
 
 def test_parse_objdump_drops_prefixes_and_comments():
