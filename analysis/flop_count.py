@@ -35,6 +35,9 @@ import sys
 from collections import defaultdict
 from typing import Dict, Iterable, List, Optional, Tuple
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import common  # noqa: E402
+
 CONVENTION = ("FLOPs per lane: add/sub/mul/div/sqrt/min/max (and addsub, hadd, hsub, rcp, rsqrt) "
               "= 1, FMA = 2; div and sqrt = 1 FLOP; lanes: sd/ss = 1, pd = bits/64, ps = bits/32 "
               "(xmm 128, ymm 256, zmm 512); x87 arithmetic = 1 per instruction; moves, shuffles, "
@@ -345,10 +348,10 @@ _FILE_LINE = re.compile(r"^(.*):(\d+|\?)(?: \(discriminator \d+\))?$")
 
 
 def short_path(path: str, root: Optional[str] = None) -> str:
-    """A source path without machine prefixes: relative to `root` (default the working
-    directory) when under it, `rust:library/...` for the standard library, `crate-x.y.z/...`
-    for a registry crate."""
-    root = os.path.abspath(root or os.getcwd())
+    """A source path without machine prefixes: relative to `root` (default the repository,
+    `common.REPO`) when under it, `rust:library/...` for the standard library,
+    `crate-x.y.z/...` for a registry crate."""
+    root = os.path.abspath(root or common.REPO)
     if path.startswith(root + os.sep):
         return os.path.relpath(path, root)
     m = re.match(r"^/rustc/[0-9a-f]+/(.*)$", path)
@@ -403,8 +406,7 @@ def addr2line(path: str, addresses: List[int]) -> Dict[int, List[Tuple[str, str,
 
 def summary_counts(path: str) -> dict:
     """steps, fluid particles (at the start) and wall particles of a run's summary.json."""
-    with open(path) as f:
-        s = json.load(f)
+    s = common.read_summary(path)
     return {"case": s["case"], "steps": s["steps"], "particles": s["particles"],
             "wall_particles": s["wall_particles"], "t_end": s["t_end"], "threads": s["threads"],
             "neighbour_list_builds": s["neighbour_list_builds"]}
@@ -569,11 +571,7 @@ def main(argv=None) -> int:
         short = {k: out[k] for k in ("instructions", "flops", "flops_by_precision", "flops_by_width",
                                      "fp_arith_share", "not_disassembled", "not_found")}
     else:
-        with open(args.short) as f:
-            a = json.load(f)
-        with open(args.long) as f:
-            b = json.load(f)
-        out = per_step(a, b)
+        out = per_step(common.read_json(args.short), common.read_json(args.long))
         if args.csv:
             with open(args.csv, "w", newline="") as f:
                 w = csv.writer(f)
